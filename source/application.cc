@@ -3,6 +3,7 @@
 
 #include <rockcut/application.h>
 #include <rockcut/calibration/calibration_run.h>
+#include <rockcut/discrepancy/discrepancy_run.h>
 #include <rockcut/parameters/input_error.h>
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/simulator.h>
@@ -73,6 +74,24 @@ namespace rockcut
             if (is_root())
               std::cerr << "rockcut: the calibration did not converge: "
                         << fit.report << std::endl;
+            return 2;
+          }
+        if (parameters.simulation_type == SimulationType::synthetic_data)
+          {
+            discrepancy::run_synthetic_data_mode(parameters, MPI_COMM_WORLD);
+            return 0;
+          }
+        if (parameters.simulation_type == SimulationType::discrepancy)
+          {
+            const auto result =
+              discrepancy::run_discrepancy_mode(parameters, MPI_COMM_WORLD);
+            if (result.base_fit.converged && result.final_fit.converged)
+              return 0;
+            if (is_root())
+              std::cerr << "rockcut: a least-squares fit of the discrepancy "
+                           "workflow did not converge (see "
+                           "discrepancy_report.txt)"
+                        << std::endl;
             return 2;
           }
         if (parameters.simulation_type == SimulationType::parametric_study)

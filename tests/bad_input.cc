@@ -164,6 +164,31 @@ main(int argc, char **argv)
              "Data file = " SOURCE_DIR "/../data/carthage_triaxial.csv\n set "
              "Fitted parameters = fracture energy\nend",
              {"Calibration/Fitted parameters", "Enable damage"});
+  std::ofstream("disc_tests.csv")
+    << "test_id,kind,confinement_Pa,strain_rate_per_s\nA,triaxial,0,1e-5\n";
+  std::ofstream("disc_zero_sigma.csv")
+    << "test_id,channel,x,y,unit,sigma,block\n"
+       "A,deviatoric_stress,0.001,50,MPa,0,pre-peak\n";
+  check_case(log,
+             "observation with zero sigma",
+             "set Simulation type = discrepancy\nsubsection Discrepancy\n set "
+             "Tests file = disc_tests.csv\n set Observations file = "
+             "disc_zero_sigma.csv\nend",
+             {"Discrepancy/Observations file", "line 2", "sigma"});
+  std::ofstream("disc_cutting.csv")
+    << "test_id,kind,confinement_Pa,strain_rate_per_s\nC,cutting,0,1e-5\n";
+  check_case(log,
+             "cutting test in the discrepancy workflow",
+             "set Simulation type = discrepancy\nsubsection Discrepancy\n set "
+             "Tests file = disc_cutting.csv\n set Observations file = "
+             "disc_zero_sigma.csv\nend",
+             {"Discrepancy/Tests file", "cutting", "allowed kind"});
+  check_case(log,
+             "unknown hidden effect",
+             "set Simulation type = synthetic data\nsubsection Synthetic "
+             "data\n set Tests file = disc_tests.csv\n set Hidden effects = "
+             "glue : 1\nend",
+             {"Synthetic data/Hidden effects", "glue", "allowed"});
   check_case(log,
              "negative confinement",
              "set Simulation type = triaxial\nsubsection Triaxial test\n set "

@@ -8,6 +8,8 @@
 //    stays below mu Fn, nearly every active node is stuck, and the force
 //    doubles when the drag doubles (elastic shear, no slip).
 //  - mu = 0 gives no tangential force.
+//  - The slip tests pass with both friction linearisations (fixed-point
+//    loads and consistent rows), and the two give the same forces.
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/simulator.h>
 
@@ -18,7 +20,10 @@ using namespace rockcut;
 namespace
 {
   solver::RunResult
-  drag(const double mu, const double slide_um, const unsigned int steps)
+  drag(const double       mu,
+       const double       slide_um,
+       const unsigned int steps,
+       const std::string &linearisation = "fixed point")
   {
     const std::string text = R"(
 set Dimension = 2
@@ -50,6 +55,8 @@ subsection Contact
                              std::to_string(mu) +
                              R"(
   set Search margin = 0.5 mm
+  set Friction linearisation = )" +
+                             linearisation + R"(
 end
 subsection Material
   subsection Elasticity
@@ -84,16 +91,27 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
-  for (const double mu : {0.3, 0.6})
-    {
-      const auto       &last = drag(mu, 20, 4).steps.back();
-      const std::string tag  = "slip, mu " + rockcut_tests::rounded(mu);
-      log.check_relative(tag + ": Fc/Fn = mu",
-                         last.cutting_force / last.normal_force,
-                         mu,
-                         1e-6);
-      log.check(tag + ": no node sticks", last.stick_nodes == 0);
-    }
+  for (const std::string linearisation : {"fixed point", "consistent"})
+    for (const double mu : {0.3, 0.6})
+      {
+        const auto        run  = drag(mu, 20, 4, linearisation);
+        const auto       &last = run.steps.back();
+        const std::string tag =
+          "slip, mu " + rockcut_tests::rounded(mu) + " (" + linearisation + ")";
+        log.check_relative(tag + ": Fc/Fn = mu",
+                           last.cutting_force / last.normal_force,
+                           mu,
+                           1e-6);
+        log.check(tag + ": no node sticks", last.stick_nodes == 0);
+        if (linearisation == "consistent")
+          {
+            const auto &fixed_point = drag(mu, 20, 4).steps.back();
+            log.check_relative(tag + ": Fn as with the fixed point",
+                               last.normal_force,
+                               fixed_point.normal_force,
+                               1e-6);
+          }
+      }
 
   const auto small       = drag(0.6, 0.02, 1).steps.back();
   const auto double_drag = drag(0.6, 0.04, 1).steps.back();

@@ -37,7 +37,7 @@ namespace rockcut
     std::string
     fit_parameter_names()
     {
-      return "initial strength|hardening table|friction angle|dilation "
+      return "Young's modulus|initial strength|hardening table|friction angle|dilation "
              "angle|damage initiation|fracture energy";
     }
 
@@ -49,7 +49,15 @@ namespace rockcut
       const double mpa   = 1e-6;
       for (const std::string &name : names)
         {
-          if (name == "initial strength")
+          if (name == "Young's modulus")
+            fitted.push_back(make_parameter(name,
+                                            FitField::youngs_modulus,
+                                            base.elasticity.youngs_modulus,
+                                            1e9,
+                                            500e9,
+                                            "GPa",
+                                            1e-9));
+          else if (name == "initial strength")
             fitted.push_back(make_parameter(name,
                                             FitField::initial_strength,
                                             table.front().second,
@@ -145,6 +153,9 @@ namespace rockcut
           const double v = values[i];
           switch (fitted[i].field)
             {
+              case FitField::youngs_modulus:
+                m.elasticity.youngs_modulus = v;
+                break;
               case FitField::initial_strength:
                 m.hardening.table.front().second = v;
                 break;

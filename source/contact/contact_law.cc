@@ -187,6 +187,27 @@ namespace rockcut
     }
 
     template <int dim>
+    std::vector<FrictionRow<dim>>
+    ContactActiveSet<dim>::friction_rows(
+      const std::vector<ContactNode<dim>>  &nodes,
+      const std::vector<ContactPoint<dim>> &points) const
+    {
+      std::vector<FrictionRow<dim>> rows;
+      for (unsigned int i = 0; i < nodes.size(); ++i)
+        if (state[i] == ContactStatus::slip && slip_force[i].norm() > 0)
+          {
+            FrictionRow<dim> row;
+            for (unsigned int d = 0; d < dim; ++d)
+              row.dofs[d] = nodes[i].dofs[d];
+            row.normal    = points[i].normal;
+            row.direction = slip_force[i] / slip_force[i].norm();
+            row.mu        = mu;
+            rows.push_back(row);
+          }
+      return rows;
+    }
+
+    template <int dim>
     std::pair<double, double>
     ContactActiveSet<dim>::pressure_range(
       const std::vector<ContactNode<dim>>  &nodes,

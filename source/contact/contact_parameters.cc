@@ -67,6 +67,20 @@ namespace rockcut
                     "slipping node may stick again; afterwards stick can "
                     "only turn into slip, which stops stick-slip cycling. "
                     "No unit.");
+      declare_entry(
+        prm,
+        "Friction linearisation",
+        "fixed point",
+        Patterns::Selection("fixed point|consistent"),
+        "How Newton's iteration treats the friction mu lambda s of a "
+        "slipping node (s the unit slip direction of the last active-set "
+        "update): 'consistent' writes the node's equations as r - mu (n . r) "
+        "s = 0 and differentiates them, lambda included, so the friction "
+        "enters the (then unsymmetric) tangent; 'fixed point' adds mu lambda "
+        "s as a load taken from the previous iterate, which can cycle when "
+        "the friction carries a large share of the load. A load step that "
+        "fails at the smallest increment ('Solver/Maximum cutbacks') is "
+        "retried with the other linearisation before the run stops.");
       declare_entry(prm,
                     "Gap tolerance",
                     "1e-8",
@@ -93,6 +107,7 @@ namespace rockcut
       friction_coefficient = prm.get_double("Friction coefficient");
       release_iterations   = prm.get_integer("Release iterations");
       stick_iterations     = prm.get_integer("Stick iterations");
+      consistent_friction  = prm.get("Friction linearisation") == "consistent";
       prm.leave_subsection();
     }
   } // namespace contact

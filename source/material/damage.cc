@@ -199,12 +199,16 @@ namespace rockcut
       const double u = element_length * (eq_plastic_strain - initiation);
       if (u <= 0)
         return 0;
+      // The softening starts from the strength at the initiation strain
+      // actually reached (a triaxiality table moves it away from
+      // epsilon_i), so that the damage is continuous at initiation.
       const double g         = parameters.fracture_energy;
+      const double start     = sigma_c.value(initiation);
       const double softened  = parameters.evolution == DamageEvolution::linear ?
-                                 std::max(0.0, 1 - u * sigma_i / (2 * g)) :
-                                 std::exp(-sigma_i * u / g);
+                                 std::max(0.0, 1 - u * start / (2 * g)) :
+                                 std::exp(-start * u / g);
       const double effective = sigma_c.value(eq_plastic_strain);
-      return std::clamp(1 - sigma_i * softened / effective, 0.0, 1.0);
+      return std::clamp(1 - start * softened / effective, 0.0, 1.0);
     }
 
     double

@@ -1,5 +1,6 @@
 #include <rockcut/calibration/material_fit.h>
 #include <rockcut/calibration/triaxial_data.h>
+#include <rockcut/discrepancy/observations.h>
 #include <rockcut/parameters/declare_entry.h>
 #include <rockcut/parameters/input_error.h>
 #include <rockcut/parameters/parameter_file.h>
@@ -20,7 +21,8 @@ namespace rockcut
                   "Simulation type",
                   "cutting",
                   dealii::Patterns::Selection(
-                    "cutting|triaxial|calibration|parametric study"),
+                    "cutting|triaxial|calibration|parametric study|"
+                    "discrepancy|synthetic data"),
                   "What the run computes: 'cutting' (indentation and "
                   "cutting of the rock sample by the obstacle, the finite "
                   "element solver), 'triaxial' (the triaxial tests of "
@@ -28,7 +30,11 @@ namespace rockcut
                   "rock law) or 'calibration' (fit the rock law to the "
                   "triaxial data of subsection 'Calibration') or "
                   "'parametric study' (the cutting run for each cutter "
-                  "geometry of subsection 'Parametric study'). No unit.");
+                  "geometry of subsection 'Parametric study') or "
+                  "'discrepancy' (find the effects the rock law misses "
+                  "against the data of subsection 'Discrepancy') or "
+                  "'synthetic data' (make such data from the rock law with "
+                  "hidden effects, subsection 'Synthetic data'). No unit.");
     declare_entry(prm,
                   "Dimension",
                   "2",
@@ -50,6 +56,8 @@ namespace rockcut
     triaxial::TriaxialParameters::declare(prm);
     calibration::CalibrationParameters::declare(prm);
     study::ParametricStudyParameters::declare(prm);
+    discrepancy::DiscrepancyParameters::declare(prm);
+    discrepancy::SyntheticDataParameters::declare(prm);
   }
 
   void
@@ -58,12 +66,14 @@ namespace rockcut
   {
     parameter_file         = filename;
     const std::string type = prm.get("Simulation type");
-    simulation_type        = type == "triaxial"    ? SimulationType::triaxial :
-                             type == "calibration" ? SimulationType::calibration :
-                             type == "parametric study" ?
-                                                     SimulationType::parametric_study :
-                                                     SimulationType::cutting;
-    dimension              = prm.get_integer("Dimension");
+    simulation_type =
+      type == "triaxial"         ? SimulationType::triaxial :
+      type == "calibration"      ? SimulationType::calibration :
+      type == "parametric study" ? SimulationType::parametric_study :
+      type == "discrepancy"      ? SimulationType::discrepancy :
+      type == "synthetic data"   ? SimulationType::synthetic_data :
+                                   SimulationType::cutting;
+    dimension = prm.get_integer("Dimension");
     sample.parse(prm, filename);
     refinement.parse(prm);
     cutter.parse(prm);
@@ -79,6 +89,22 @@ namespace rockcut
     triaxial.parse(prm);
     calibration.parse(prm);
     study.parse(prm);
+    discrepancy.parse(prm);
+    synthetic.parse(prm);
+    if (simulation_type == SimulationType::discrepancy)
+      {
+        discrepancy.tests_file = find_input_file(discrepancy.tests_file,
+                                                 filename,
+                                                 "Discrepancy/Tests file");
+        discrepancy.observations_file =
+          find_input_file(discrepancy.observations_file,
+                          filename,
+                          "Discrepancy/Observations file");
+      }
+    if (simulation_type == SimulationType::synthetic_data)
+      synthetic.tests_file = find_input_file(synthetic.tests_file,
+                                             filename,
+                                             "Synthetic data/Tests file");
     if (simulation_type == SimulationType::calibration)
       calibration.data_file = find_input_file(calibration.data_file,
                                               filename,
@@ -121,6 +147,19 @@ namespace rockcut
         calibration::read_triaxial_data(calibration.data_file,
                                         "Calibration/Data file");
       }
+    if (simulation_type == SimulationType::discrepancy)
+      {
+        const calibration::MaterialFit fit(material,
+                                           discrepancy.base_parameters);
+        discrepancy::read_observations(
+          discrepancy.observations_file,
+          discrepancy::read_tests(discrepancy.tests_file,
+                                  "Discrepancy/Tests file"),
+          "Discrepancy/Observations file");
+      }
+    if (simulation_type == SimulationType::synthetic_data)
+      discrepancy::read_tests(synthetic.tests_file,
+                              "Synthetic data/Tests file");
     if (simulation_type == SimulationType::parametric_study)
       {
         require(is_cutter,

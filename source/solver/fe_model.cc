@@ -19,19 +19,35 @@ namespace rockcut
       const RunParameters                              &parameters,
       const std::vector<geometry::RefinementZone<dim>> &zones,
       const unsigned int                                extra_refinements)
+      : FEModel(comm,
+                geometry::make_distributed_sample<dim>(
+                  comm,
+                  parameters.sample,
+                  parameters.refinement.global_refinements + extra_refinements,
+                  zones),
+                parameters.discretization.polynomial_degree,
+                [boundary = parameters.boundary](
+                  const DoFHandler<dim>     &dof_handler,
+                  AffineConstraints<double> &constraints) {
+                  add_support_constraints(dof_handler, boundary, constraints);
+                })
+    {}
+
+    template <int dim>
+    FEModel<dim>::FEModel(
+      const MPI_Comm                                               comm,
+      std::unique_ptr<parallel::DistributedTriangulationBase<dim>> mesh,
+      const unsigned int                                           degree,
+      SupportBuilder                                               add_supports)
       : comm(comm)
-      , triangulation(geometry::make_distributed_sample<dim>(
-          comm,
-          parameters.sample,
-          parameters.refinement.global_refinements + extra_refinements,
-          zones))
-      , fe(FE_Q<dim>(parameters.discretization.polynomial_degree), dim)
+      , triangulation(std::move(mesh))
+      , fe(FE_Q<dim>(degree), dim)
       , mapping(1)
-      , quadrature(parameters.discretization.polynomial_degree + 1)
-      , face_quadrature(parameters.discretization.polynomial_degree + 1)
+      , quadrature(degree + 1)
+      , face_quadrature(degree + 1)
       , dof_handler(*triangulation)
       , eroded(triangulation->n_active_cells(), 0)
-      , boundary(parameters.boundary)
+      , add_supports(std::move(add_supports))
     {
       dof_handler.distribute_dofs(fe);
       owned    = dof_handler.locally_owned_dofs();
@@ -43,7 +59,7 @@ namespace rockcut
 
       supports.reinit(relevant);
       supports.merge(hanging_nodes);
-      add_support_constraints(dof_handler, parameters.boundary, supports);
+      this->add_supports(dof_handler, supports);
       supports.close();
 
       h_min = GridTools::minimal_cell_diameter(*triangulation) / std::sqrt(dim);
@@ -88,7 +104,7 @@ namespace rockcut
       supports.clear();
       supports.reinit(relevant);
       supports.merge(hanging_nodes);
-      add_support_constraints(dof_handler, boundary, supports);
+      add_supports(dof_handler, supports);
       for (const auto dof : frozen)
         if (!supports.is_constrained(dof))
           supports.add_line(dof);

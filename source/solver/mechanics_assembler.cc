@@ -5,6 +5,10 @@
 #include <rockcut/material/elasticity.h>
 #include <rockcut/solver/mechanics_assembler.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
+
 namespace rockcut
 {
   namespace solver
@@ -184,10 +188,15 @@ namespace rockcut
       TrilinosWrappers::MPI::Vector   &condensed) const
     {
       condensed = 0;
+      Vector<double> cell_residual;
       for (unsigned int c = 0; c < cell_residuals.size(); ++c)
-        constraints.distribute_local_to_global(cell_residuals[c],
-                                               cell_dofs[c],
-                                               condensed);
+        {
+          cell_residual = cell_residuals[c];
+          apply_friction_rows(cell_dofs[c], cell_residual, nullptr);
+          constraints.distribute_local_to_global(cell_residual,
+                                                 cell_dofs[c],
+                                                 condensed);
+        }
       add_nodal_loads(constraints, -1.0, condensed);
       condensed.compress(VectorOperation::add);
     }
@@ -215,12 +224,72 @@ namespace rockcut
               cell, displacement, pressure_factor, cell_residual, &cell_matrix);
             cell_residual *= -1;
             cell->get_dof_indices(dofs);
+            apply_friction_rows(dofs, cell_residual, &cell_matrix);
             constraints.distribute_local_to_global(
               cell_matrix, cell_residual, dofs, matrix, rhs);
           }
       add_nodal_loads(constraints, 1.0, rhs);
       matrix.compress(VectorOperation::add);
       rhs.compress(VectorOperation::add);
+    }
+
+    template <int dim>
+    void
+    MechanicsAssembler<dim>::set_friction_rows(
+      const std::vector<contact::FrictionRow<dim>> &rows)
+    {
+      friction_rows = rows;
+      friction_dofs.clear();
+      for (unsigned int r = 0; r < rows.size(); ++r)
+        for (unsigned int d = 0; d < dim; ++d)
+          friction_dofs[rows[r].dofs[d]] = {r, d};
+    }
+
+    template <int dim>
+    void
+    MechanicsAssembler<dim>::apply_friction_rows(
+      const std::vector<types::global_dof_index> &dofs,
+      Vector<double>                             &cell_vector,
+      FullMatrix<double>                         *cell_matrix) const
+    {
+      if (friction_dofs.empty())
+        return;
+      // local index of each component of each friction node of the cell
+      std::map<unsigned int, std::array<int, dim>> nodes;
+      for (unsigned int i = 0; i < dofs.size(); ++i)
+        {
+          const auto hit = friction_dofs.find(dofs[i]);
+          if (hit == friction_dofs.end())
+            continue;
+          auto inserted =
+            nodes.emplace(hit->second.first, std::array<int, dim>());
+          if (inserted.second)
+            inserted.first->second.fill(-1);
+          inserted.first->second[hit->second.second] = i;
+        }
+      const unsigned int  n_columns = cell_matrix ? cell_matrix->n() : 0;
+      std::vector<double> normal_row(n_columns);
+      for (const auto &[r, local] : nodes)
+        {
+          const contact::FrictionRow<dim> &row = friction_rows[r];
+          Assert(std::find(local.begin(), local.end(), -1) == local.end(),
+                 ExcInternalError());
+          double normal_value = 0;
+          std::fill(normal_row.begin(), normal_row.end(), 0.0);
+          for (unsigned int e = 0; e < dim; ++e)
+            {
+              normal_value += row.normal[e] * cell_vector(local[e]);
+              for (unsigned int j = 0; j < n_columns; ++j)
+                normal_row[j] += row.normal[e] * (*cell_matrix)(local[e], j);
+            }
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double w = row.mu * row.direction[d];
+              cell_vector(local[d]) -= w * normal_value;
+              for (unsigned int j = 0; j < n_columns; ++j)
+                (*cell_matrix)(local[d], j) -= w * normal_row[j];
+            }
+        }
     }
 
     template <int dim>

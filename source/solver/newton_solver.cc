@@ -25,6 +25,7 @@ namespace rockcut
       , parameters(parameters)
       , contact_parameters(contact_parameters)
       , timer(timer)
+      , consistent_friction(contact_parameters.consistent_friction)
       , owned_residual(model.owned, model.comm)
       , condensed(model.owned, model.comm)
       , ghosted_solution(model.owned, model.relevant, model.comm)
@@ -87,6 +88,24 @@ namespace rockcut
                                                         obstacle,
                                                         contact.direction);
       contact.compute_slips();
+    }
+
+    template <int dim>
+    void
+    NewtonSolver<dim>::set_friction(const ContactState<dim> &contact)
+    {
+      if (consistent_friction)
+        {
+          assembler.set_nodal_loads({});
+          assembler.set_friction_rows(
+            contact.active_set.friction_rows(contact.nodes, contact.points));
+        }
+      else
+        {
+          assembler.set_friction_rows({});
+          assembler.set_nodal_loads(
+            contact.active_set.friction_loads(contact.nodes));
+        }
     }
 
     template <int dim>
@@ -155,8 +174,7 @@ namespace rockcut
                                       iteration <
                                         contact_parameters.stick_iterations),
                                     model.comm);
-              assembler.set_nodal_loads(
-                contact.active_set.friction_loads(contact.nodes));
+              set_friction(contact);
               build_constraints(contact);
               const double norm = free_residual_norm();
               // The merit adds the penalty forces that would close the gaps

@@ -339,6 +339,32 @@ namespace rockcut
         return r;
       }
 
+      /**
+       * On a load step that failed at the smallest increment: if the
+       * contact has friction and the step has not yet tried it, switch to
+       * the other friction linearisation (consistent rows or fixed-point
+       * loads, which solve the same Coulomb conditions along different
+       * iterates) for the rest of the step, print the fact and return true.
+       */
+      template <int dim>
+      bool
+      try_other_friction_linearisation(CycleContext<dim>   &c,
+                                       const RunParameters &p,
+                                       ConditionalOStream  &pcout)
+      {
+        const bool configured = p.contact.consistent_friction;
+        if (p.contact.friction_coefficient <= 0 ||
+            c.newton.uses_consistent_friction() != configured)
+          return false;
+        c.newton.set_consistent_friction(!configured);
+        pcout << "    the step failed after " << p.solver.max_cutbacks
+              << " cutbacks with the "
+              << (configured ? "consistent" : "fixed-point")
+              << " friction linearisation; retrying it with the "
+              << (configured ? "fixed-point" : "consistent") << " one\n";
+        return true;
+      }
+
       /** The error message of a step that cannot be solved. */
       std::string
       non_convergence_message(const unsigned int  step,
@@ -495,6 +521,13 @@ namespace rockcut
                   c.solution           = saved_solution;
                   c.contact.active_set = saved_active;
                   c.model.reset_trial_history();
+                  if (cutbacks == parameters.solver.max_cutbacks &&
+                      try_other_friction_linearisation(c, parameters, pcout))
+                    {
+                      cutbacks  = 0;
+                      increment = std::max(nominal, 1e-300);
+                      continue;
+                    }
                   if (++cutbacks > parameters.solver.max_cutbacks)
                     throw NonConvergence(
                       non_convergence_message(result.steps.size() + 1,
@@ -508,6 +541,9 @@ namespace rockcut
                   continue;
                 }
               c.model.commit_history();
+              if (t >= targets[k] - 1e-12)
+                c.newton.set_consistent_friction(
+                  parameters.contact.consistent_friction);
               // The forces are those of the equilibrium the load step
               // reached, before the cells that failed in it are removed
               // (right after a removal the cutter has often lost contact

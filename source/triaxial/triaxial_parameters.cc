@@ -46,6 +46,41 @@ namespace rockcut
         "finite element run uses each cell's size instead). The default is "
         "an ASSUMED shear-band width of a few grain sizes; a length so large "
         "that the softening snaps back makes the run fail. Unit: length.");
+      declare_entry(
+        prm,
+        "Method",
+        "material point",
+        Patterns::Selection("material point|finite element"),
+        "How each test is simulated: 'material point' drives one point of "
+        "the rock law along the triaxial path; 'finite element' loads a 3D "
+        "cylinder meshed with hexahedra (confining pressure on the mantle, "
+        "frictionless platens, axial shortening prescribed on the top) "
+        "with the Newton solver, material and linear solver of the cutting "
+        "runs, and reports volume averages. Both start from the "
+        "hydrostatically confined state.");
+      declare_entry(
+        prm,
+        "Specimen diameter",
+        "25.4 mm",
+        units::QuantityPattern(units::Quantity::length, 0, 10, true),
+        "Diameter of the FE cylinder (Method = finite element). "
+        "The default is the 1 in core of the usual rock "
+        "triaxial cell. Unit: length.");
+      declare_entry(
+        prm,
+        "Specimen length",
+        "50.8 mm",
+        units::QuantityPattern(units::Quantity::length, 0, 10, true),
+        "Length of the FE cylinder (Method = finite element), "
+        "2:1 to the diameter by default as ISRM suggests. "
+        "Unit: length.");
+      declare_entry(prm,
+                    "Specimen refinements",
+                    "1",
+                    Patterns::Integer(1, 5),
+                    "Global refinements of the FE cylinder's 10-cell coarse "
+                    "mesh (Method = finite element); at least 1, so that the "
+                    "axis has nodes to pin. No unit.");
       prm.leave_subsection();
     }
 
@@ -63,6 +98,14 @@ namespace rockcut
       characteristic_length =
         units::parse_quantity(prm.get("Characteristic length"),
                               units::Quantity::length);
+      method               = prm.get("Method") == "finite element" ?
+                               TriaxialMethod::finite_element :
+                               TriaxialMethod::material_point;
+      specimen_diameter    = units::parse_quantity(prm.get("Specimen diameter"),
+                                                units::Quantity::length);
+      specimen_length      = units::parse_quantity(prm.get("Specimen length"),
+                                              units::Quantity::length);
+      specimen_refinements = prm.get_integer("Specimen refinements");
       prm.leave_subsection();
     }
   } // namespace triaxial

@@ -1,5 +1,6 @@
 #include <rockcut/postprocess/output_directory.h>
 #include <rockcut/postprocess/triaxial_figure.h>
+#include <rockcut/triaxial/fe_triaxial_test.h>
 #include <rockcut/triaxial/triaxial_run.h>
 #include <rockcut/triaxial/triaxial_test.h>
 
@@ -51,8 +52,15 @@ namespace rockcut
     {
       const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
       const auto law  = material::make_rock_law(parameters.material);
-      const std::vector<TriaxialCurve> curves =
-        run_triaxial_tests(law, parameters.triaxial);
+      const bool finite_element =
+        parameters.triaxial.method == TriaxialMethod::finite_element;
+      std::vector<TriaxialCurve> curves;
+      if (finite_element)
+        for (const double confinement : parameters.triaxial.confinements)
+          curves.push_back(
+            run_fe_triaxial_test(parameters, law, confinement, comm));
+      else
+        curves = run_triaxial_tests(law, parameters.triaxial);
       const std::string directory =
         postprocess::prepare_output_directory(parameters.output,
                                               parameters.parameter_file,
@@ -60,9 +68,17 @@ namespace rockcut
       if (!root)
         return;
       write_triaxial_csv(directory + "triaxial.csv", curves);
-      std::cout << "triaxial tests of " << parameters.material.name
-                << " at a material point (characteristic length "
-                << parameters.triaxial.characteristic_length * 1e3 << " mm):\n";
+      std::cout << "triaxial tests of " << parameters.material.name;
+      if (finite_element)
+        std::cout << " on an FE cylinder of "
+                  << parameters.triaxial.specimen_diameter * 1e3 << " mm x "
+                  << parameters.triaxial.specimen_length * 1e3 << " mm ("
+                  << parameters.triaxial.specimen_refinements
+                  << " refinements), volume averages:\n";
+      else
+        std::cout << " at a material point (characteristic length "
+                  << parameters.triaxial.characteristic_length * 1e3
+                  << " mm):\n";
       for (const auto &curve : curves)
         {
           double peak_strain = 0, peak = 0;
@@ -82,14 +98,15 @@ namespace rockcut
         }
       if (parameters.output.test_output)
         print_checks(parameters, curves);
-      const std::string figure =
-        postprocess::write_triaxial_figure(directory,
-                                           "triaxial",
-                                           "triaxial.csv",
-                                           "",
-                                           parameters.triaxial.confinements,
-                                           parameters.material.name +
-                                             ", material-point triaxial tests");
+      const std::string figure = postprocess::write_triaxial_figure(
+        directory,
+        "triaxial",
+        "triaxial.csv",
+        "",
+        parameters.triaxial.confinements,
+        parameters.material.name + (finite_element ?
+                                      ", FE cylinder triaxial tests" :
+                                      ", material-point triaxial tests"));
       if (!figure.empty() && !parameters.output.test_output)
         std::cout << "triaxial.png not made: " << figure << "\n";
       std::cout << "results in " << directory << std::endl;

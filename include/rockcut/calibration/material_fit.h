@@ -16,6 +16,7 @@ namespace rockcut
     enum class FitField
     {
       /** The first value of the hardening table (initial yield strength). */
+      youngs_modulus,
       initial_strength,
       /** A later value of the hardening table (index in the table). */
       hardening_value,

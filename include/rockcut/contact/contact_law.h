@@ -10,6 +10,7 @@
 #include <rockcut/geometry/obstacle.h>
 #include <rockcut/geometry/obstacle_setup.h>
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -75,6 +76,24 @@ namespace rockcut
      * a fixed point inside Newton's iteration. With mu = 0 every active
      * node slips without friction load, the frictionless active set.
      */
+    /**
+     * The equations of a slipping node written with their friction:
+     * r - mu (n . r) s = 0 in each component, r the node's residual, n the
+     * contact normal and s the unit slip direction.
+     */
+    template <int dim>
+    struct FrictionRow
+    {
+      /** The node's dofs, one per component. */
+      std::array<types::global_dof_index, dim> dofs;
+      /** Contact normal n. */
+      Tensor<1, dim> normal;
+      /** Unit direction s of the friction force on the rock. */
+      Tensor<1, dim> direction;
+      /** Friction coefficient mu. */
+      double mu = 0;
+    };
+
     template <int dim>
     class ContactActiveSet
     {
@@ -123,6 +142,15 @@ namespace rockcut
        */
       std::vector<std::pair<types::global_dof_index, double>>
       friction_loads(const std::vector<ContactNode<dim>> &nodes) const;
+
+      /**
+       * The friction rows of every slipping node with a compressive
+       * pressure held on this rank (owned or ghost), from the last update():
+       * the consistent alternative to friction_loads().
+       */
+      std::vector<FrictionRow<dim>>
+      friction_rows(const std::vector<ContactNode<dim>>  &nodes,
+                    const std::vector<ContactPoint<dim>> &points) const;
 
       /** The friction force on the rock at node @p i (0 unless slipping). */
       const Tensor<1, dim> &

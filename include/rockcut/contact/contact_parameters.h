@@ -29,6 +29,11 @@ namespace rockcut
       unsigned int release_iterations = 1000;
       /** Newton iterations during which slipping nodes may stick. */
       unsigned int stick_iterations = 10;
+      /**
+       * Whether the friction of slipping nodes enters Newton's tangent
+       * (consistent) or is a nodal load from the last residual (fixed point).
+       */
+      bool consistent_friction = false;
 
       /** Declare the entries of subsection "Contact". */
       static void

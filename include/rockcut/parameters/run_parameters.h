@@ -7,6 +7,7 @@
 
 #include <rockcut/calibration/calibration_parameters.h>
 #include <rockcut/contact/contact_parameters.h>
+#include <rockcut/discrepancy/discrepancy_parameters.h>
 #include <rockcut/geometry/obstacle_setup.h>
 #include <rockcut/geometry/pdc_cutter.h>
 #include <rockcut/geometry/rock_sample.h>
@@ -32,7 +33,9 @@ namespace rockcut
     /** Fit of the rock law to triaxial data. */
     calibration,
     /** Cutting runs over a list of cutter geometries. */
-    parametric_study
+    parametric_study,
+    discrepancy,
+    synthetic_data
   };
 
   /**
@@ -63,6 +66,10 @@ namespace rockcut
     triaxial::TriaxialParameters       triaxial;
     calibration::CalibrationParameters calibration;
     study::ParametricStudyParameters   study;
+    /** Subsection "Discrepancy". */
+    discrepancy::DiscrepancyParameters discrepancy;
+    /** Subsection "Synthetic data". */
+    discrepancy::SyntheticDataParameters synthetic;
 
     /** Declare every entry of every subsection. */
     static void

@@ -20,6 +20,7 @@
 #include <rockcut/material/drucker_prager_plasticity.h>
 #include <rockcut/parameters/run_parameters.h>
 
+#include <functional>
 #include <memory>
 
 namespace rockcut
@@ -64,6 +65,19 @@ namespace rockcut
               const RunParameters                              &parameters,
               const std::vector<geometry::RefinementZone<dim>> &zones,
               const unsigned int extra_refinements);
+
+      /** Adds the homogeneous support constraints of a model's mesh. */
+      using SupportBuilder = std::function<void(const DoFHandler<dim> &,
+                                                AffineConstraints<double> &)>;
+
+      /**
+       * Build everything on a given mesh (e.g. a triaxial specimen) with
+       * Q_@p degree elements and the supports that @p add_supports adds.
+       */
+      FEModel(const MPI_Comm                                               comm,
+              std::unique_ptr<parallel::DistributedTriangulationBase<dim>> mesh,
+              const unsigned int degree,
+              SupportBuilder     add_supports);
 
       /** Reinitialise @p matrix with the sparsity of the Newton system. */
       void
@@ -140,8 +154,8 @@ namespace rockcut
       std::vector<char> eroded;
 
     private:
-      /** The boundary conditions, for rebuild_supports(). */
-      BoundaryParameters boundary;
+      /** The support conditions, for rebuild_supports(). */
+      SupportBuilder add_supports;
       CellDataStorage<typename Triangulation<dim>::cell_iterator, PointHistory>
         point_history;
     };

@@ -8,11 +8,13 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <rockcut/contact/contact_law.h>
 #include <rockcut/geometry/exposed_surface.h>
 #include <rockcut/material/rock_law.h>
 #include <rockcut/solver/fe_model.h>
 
 #include <set>
+#include <unordered_map>
 #include <vector>
 
 namespace rockcut
@@ -107,6 +109,15 @@ namespace rockcut
         nodal_loads = loads;
       }
 
+      /**
+       * Replace the equations of slipping contact nodes by
+       * r - mu (n . r) s = 0 (consistent friction) in the condensed residual
+       * and in the Newton system, tangent included. Each rank gives the rows
+       * of every node its cells touch (owned and ghost nodes).
+       */
+      void
+      set_friction_rows(const std::vector<contact::FrictionRow<dim>> &rows);
+
       /** Statistics of the last assembly, summed over ranks. */
       PlasticityStatistics
       statistics() const;
@@ -145,6 +156,23 @@ namespace rockcut
       std::vector<std::vector<types::global_dof_index>>       cell_dofs;
       PlasticityStatistics                                    local_statistics;
       std::vector<std::pair<types::global_dof_index, double>> nodal_loads;
+
+      std::vector<contact::FrictionRow<dim>> friction_rows;
+      /** Dof -> (friction row, component). */
+      std::unordered_map<types::global_dof_index,
+                         std::pair<unsigned int, unsigned int>>
+        friction_dofs;
+
+      /**
+       * Apply the friction rows to a cell's residual and (if not null)
+       * matrix with the cell's @p dofs: row(node, d) -= mu s_d sum_e n_e
+       * row(node, e), a linear combination of the cell's rows, so that the
+       * sum over cells gives the combination of the global rows.
+       */
+      void
+      apply_friction_rows(const std::vector<types::global_dof_index> &dofs,
+                          Vector<double>     &cell_vector,
+                          FullMatrix<double> *cell_matrix) const;
 
       /** Add sign times the nodal loads to @p vector through constraints. */
       void

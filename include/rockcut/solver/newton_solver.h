@@ -103,7 +103,31 @@ namespace rockcut
             ContactState<dim>             &contact,
             TrilinosWrappers::MPI::Vector &residual);
 
+      /**
+       * Choose how the friction of slipping nodes is linearised: true for
+       * the consistent rows, false for the fixed-point loads.
+       */
+      void
+      set_consistent_friction(const bool consistent)
+      {
+        consistent_friction = consistent;
+      }
+
+      /** Whether the friction is linearised consistently. */
+      bool
+      uses_consistent_friction() const
+      {
+        return consistent_friction;
+      }
+
     private:
+      /**
+       * Give the assembler the friction of the slipping nodes of the last
+       * active-set update, as rows or as loads.
+       */
+      void
+      set_friction(const ContactState<dim> &contact);
+
       /** Supports, hanging nodes and the active contact constraints. */
       void
       build_constraints(ContactState<dim> &contact);
@@ -142,6 +166,7 @@ namespace rockcut
       SolverParameters           parameters;
       contact::ContactParameters contact_parameters;
       TimerOutput               &timer;
+      bool                       consistent_friction;
 
       AffineConstraints<double>      constraints;
       TrilinosWrappers::SparseMatrix matrix;

@@ -12,6 +12,13 @@ namespace rockcut
   {
     using namespace dealii;
 
+    /** How a triaxial test is simulated. */
+    enum class TriaxialMethod
+    {
+      material_point, ///< one point of the law, lateral stress by Newton
+      finite_element  ///< a 3D FE cylinder with the cutting runs' solver
+    };
+
     /**
      * Parameters of subsection "Triaxial test": the confinements, the axial
      * strain path and the material-point driver's characteristic length.
@@ -29,6 +36,14 @@ namespace rockcut
        * width over which the fracture energy of the damage is spread.
        */
       double characteristic_length = 0.001;
+      /** Material point or FE cylinder. */
+      TriaxialMethod method = TriaxialMethod::material_point;
+      /** Diameter of the FE cylinder in m. */
+      double specimen_diameter = 0.0254;
+      /** Length of the FE cylinder in m. */
+      double specimen_length = 0.0508;
+      /** Global refinements of the FE cylinder's coarse mesh (>= 1). */
+      unsigned int specimen_refinements = 1;
 
       /** Declare the entries of subsection "Triaxial test". */
       static void

@@ -1,0 +1,236 @@
+#include <rockcut/calibration/material_fit.h>
+#include <rockcut/discrepancy/discrepancy_parameters.h>
+#include <rockcut/discrepancy/effect.h>
+#include <rockcut/parameters/declare_entry.h>
+#include <rockcut/parameters/input_error.h>
+#include <rockcut/parameters/units.h>
+
+#include <algorithm>
+
+namespace rockcut
+{
+  namespace discrepancy
+  {
+    namespace
+    {
+      /** The registered effect names as a '|' list. */
+      std::string
+      effect_names()
+      {
+        std::string names;
+        for (const auto &n : EffectRegistry::names())
+          names += (names.empty() ? "" : "|") + n;
+        return names;
+      }
+    } // namespace
+
+    void
+    DiscrepancyParameters::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Discrepancy");
+      declare_entry(prm,
+                    "Tests file",
+                    "",
+                    Patterns::Anything(),
+                    "tests.csv: one row per test (test_id, kind, "
+                    "confinement_Pa, strain_rate_per_s), looked up beside "
+                    "the parameter file. See doc/discrepancy.md.");
+      declare_entry(prm,
+                    "Observations file",
+                    "",
+                    Patterns::Anything(),
+                    "observations.csv, long format (test_id, channel, x, y, "
+                    "unit, sigma, block), looked up beside the parameter "
+                    "file.");
+      declare_entry(prm,
+                    "Base parameters",
+                    "initial strength",
+                    Patterns::List(Patterns::Selection(
+                                     calibration::fit_parameter_names()),
+                                   1),
+                    "Parameters of the base model fitted before any effect "
+                    "is tested (names as in 'Calibration/Fitted "
+                    "parameters').");
+      declare_entry(prm,
+                    "Candidate effects",
+                    "",
+                    Patterns::List(Patterns::Selection(effect_names()), 0),
+                    "Effects of the library to test; empty: all of them.");
+      declare_entry(prm,
+                    "Significance level",
+                    "0.01",
+                    Patterns::Double(1e-12, 0.5),
+                    "Family-wise level of the Holm-corrected one-sided score "
+                    "tests, and of the likelihood-ratio acceptance. "
+                    "Dimensionless.");
+      declare_entry(prm,
+                    "Maximum rounds",
+                    "6",
+                    Patterns::Integer(1, 50),
+                    "Largest number of effects added. No unit.");
+      declare_entry(prm,
+                    "Strain steps",
+                    "200",
+                    Patterns::Integer(10, 100000),
+                    "Strain increments of each simulated triaxial test. No "
+                    "unit.");
+      declare_entry(
+        prm,
+        "Characteristic length",
+        "1 mm",
+        units::QuantityPattern(units::Quantity::length, 0, 10, true),
+        "Crack-band length of the material-point runs. Unit: "
+        "length.");
+      declare_entry(prm,
+                    "Reference strain rate",
+                    "1e-5",
+                    Patterns::Double(1e-12, 1e6),
+                    "Strain rate the base model stands for (the rate effect "
+                    "scales the strength by 1 + C ln(rate / this)). Unit: "
+                    "1/s.");
+      declare_entry(prm,
+                    "Cache runs",
+                    "true",
+                    Patterns::Bool(),
+                    "Keep each forward run in <output directory>/cache, "
+                    "keyed by a hash of the base model, the parameters and "
+                    "the test, and reuse it.");
+      prm.leave_subsection();
+    }
+
+    void
+    DiscrepancyParameters::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Discrepancy");
+      tests_file        = prm.get("Tests file");
+      observations_file = prm.get("Observations file");
+      base_parameters =
+        Utilities::split_string_list(prm.get("Base parameters"));
+      candidate_effects =
+        Utilities::split_string_list(prm.get("Candidate effects"));
+      if (candidate_effects.empty())
+        candidate_effects = EffectRegistry::names();
+      significance = prm.get_double("Significance level");
+      max_rounds   = prm.get_integer("Maximum rounds");
+      strain_steps = prm.get_integer("Strain steps");
+      characteristic_length =
+        units::parse_quantity(prm.get("Characteristic length"),
+                              units::Quantity::length);
+      reference_rate = prm.get_double("Reference strain rate");
+      cache          = prm.get_bool("Cache runs");
+      prm.leave_subsection();
+    }
+
+    void
+    SyntheticDataParameters::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Synthetic data");
+      declare_entry(prm,
+                    "Tests file",
+                    "",
+                    Patterns::Anything(),
+                    "tests.csv of the tests to simulate, looked up beside "
+                    "the parameter file; it is copied to the output.");
+      declare_entry(prm,
+                    "Hidden effects",
+                    "",
+                    Patterns::Anything(),
+                    "Effects switched on in the 'true' model, as 'name : "
+                    "value' pairs separated by commas, each value in the "
+                    "unit the discrepancy report uses for the effect's "
+                    "parameter (deg for pressure-dependent strength, GPa "
+                    "for strain hardening, 1/MPa for tension cut-off, "
+                    "dimensionless otherwise). The rock law of subsection "
+                    "'Material' is the truth without them.");
+      declare_entry(prm,
+                    "Points per curve",
+                    "25",
+                    Patterns::Integer(3, 10000),
+                    "Observations per test and channel, at equal axial "
+                    "strain intervals. No unit.");
+      declare_entry(prm,
+                    "Maximum axial strain",
+                    "0.01",
+                    Patterns::Double(1e-5, 0.5),
+                    "Largest axial strain observed. Dimensionless.");
+      declare_entry(prm,
+                    "Strain steps",
+                    "800",
+                    Patterns::Integer(10, 1000000),
+                    "Strain increments of the simulation; use more than the "
+                    "fit's 'Discrepancy/Strain steps' so that the fit does "
+                    "not reproduce its own discretisation (no inverse "
+                    "crime). No unit.");
+      declare_entry(prm,
+                    "Stress noise",
+                    "1 MPa",
+                    units::QuantityPattern(units::Quantity::pressure, 0, 1e10),
+                    "Absolute part of the 1-sigma Gaussian noise of the "
+                    "deviatoric stress. Unit: pressure.");
+      declare_entry(prm,
+                    "Relative stress noise",
+                    "0.01",
+                    Patterns::Double(0, 1),
+                    "Relative part (times |q|) of the stress noise. "
+                    "Dimensionless.");
+      declare_entry(prm,
+                    "Volumetric strain noise",
+                    "0",
+                    Patterns::Double(0, 1),
+                    "1-sigma noise of the volumetric strain; 0 leaves the "
+                    "volumetric channel out. Dimensionless.");
+      declare_entry(prm,
+                    "Seed",
+                    "1",
+                    Patterns::Integer(0),
+                    "Seed of the noise generator (std::mt19937). No unit.");
+      prm.leave_subsection();
+    }
+
+    void
+    SyntheticDataParameters::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Synthetic data");
+      tests_file = prm.get("Tests file");
+      hidden_effects.clear();
+      const std::vector<std::string> known = EffectRegistry::names();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Hidden effects"), ','))
+        {
+          const auto parts = Utilities::split_string_list(item, ':');
+          require(parts.size() == 2,
+                  "Synthetic data/Hidden effects",
+                  "'" + item + "' is not 'name : value'");
+          require(std::find(known.begin(), known.end(), parts[0]) !=
+                    known.end(),
+                  "Synthetic data/Hidden effects",
+                  "unknown effect '" + parts[0] +
+                    "'; allowed: " + effect_names());
+          double value = 0;
+          try
+            {
+              value = std::stod(parts[1]);
+            }
+          catch (const std::exception &)
+            {
+              require(false,
+                      "Synthetic data/Hidden effects",
+                      "'" + parts[1] + "' is not a number");
+            }
+          require(value >= 0,
+                  "Synthetic data/Hidden effects",
+                  "the value of '" + parts[0] + "' must be >= 0");
+          hidden_effects.emplace_back(parts[0], value);
+        }
+      points_per_curve      = prm.get_integer("Points per curve");
+      max_axial_strain      = prm.get_double("Maximum axial strain");
+      strain_steps          = prm.get_integer("Strain steps");
+      stress_noise          = units::parse_quantity(prm.get("Stress noise"),
+                                           units::Quantity::pressure);
+      relative_stress_noise = prm.get_double("Relative stress noise");
+      volumetric_noise      = prm.get_double("Volumetric strain noise");
+      seed                  = prm.get_integer("Seed");
+      prm.leave_subsection();
+    }
+  } // namespace discrepancy
+} // namespace rockcut
