@@ -11,6 +11,8 @@
 //    first, the final set is exactly that effect, and its value is
 //    recovered within 3 standard errors;
 //  - pair: softening with pressure-dependent strength gives both;
+//  - the run cache: the softening case run again makes no forward run and
+//    gives the same fit;
 //  - decoy: a Poisson's ratio of 0.35 in the truth (not a base parameter,
 //    not in the library), seen in the volumetric strain, gives UNEXPLAINED
 //    and names nothing.
@@ -165,6 +167,19 @@ main(int argc, char **argv)
       log.check(tag + ": consistent with noise after",
                 result.consistent_with_noise);
     }
+
+  {
+    // The same case again: its runs come from the cache, with the same fit.
+    const auto        first = run_case(singles.front());
+    const auto        again = run_case(singles.front());
+    const std::string json =
+      rockcut_tests::read_file("discrepancy_softening/discrepancy.json");
+    log.check("rerun: every forward run from the cache",
+              json.find("\"forward_runs\": 0,") != std::string::npos &&
+                json.find("\"cache_hits\": 0,") == std::string::npos);
+    log.check("rerun: the same fit",
+              first.final_fit.chi2 == again.final_fit.chi2);
+  }
 
   {
     const auto result =

@@ -30,6 +30,32 @@ namespace rockcut
         s << std::hex << std::setw(16) << std::setfill('0') << h;
         return s.str();
       }
+
+      /**
+       * Every value of the rock law that a run depends on, for the cache
+       * key (the expanded prm is in the key too, but a prm given as a
+       * string has none).
+       */
+      std::string
+      material_fingerprint(const material::MaterialParameters &m)
+      {
+        std::ostringstream s;
+        s << std::setprecision(17) << m.elasticity.youngs_modulus << ','
+          << m.elasticity.poisson_ratio << ',' << m.yield.friction_angle << ','
+          << m.yield.dilation_angle << ',' << static_cast<int>(m.yield.match)
+          << ',' << static_cast<int>(m.yield.strength_input) << ','
+          << m.relaxation_time << ",table";
+        for (const auto &p : m.hardening.table)
+          s << ',' << p.first << ':' << p.second;
+        const auto &d = m.damage;
+        s << ",damage," << d.enabled << ',' << d.initiation_fraction << ','
+          << static_cast<int>(d.evolution) << ',' << d.fracture_energy << ','
+          << d.max_damage << ',' << d.viscosity << ',' << d.tensile_strength
+          << ',' << d.tensile_fracture_energy;
+        for (const auto &p : d.triaxiality_table)
+          s << ',' << p.first << ':' << p.second;
+        return s.str();
+      }
     } // namespace
 
     RockModel::RockModel(const material::MaterialParameters   &base_material,
@@ -114,7 +140,9 @@ namespace rockcut
     {
       const TestSpecification &test = tests[t];
       std::ostringstream       key;
-      key << std::setprecision(17) << options.base_key << '|'
+      // One line: the prm text enters through its hash.
+      key << std::setprecision(17) << stable_hash(options.base_key) << '|'
+          << material_fingerprint(fit.apply(fit.start_values())) << '|'
           << options.strain_steps << '|' << options.characteristic_length << '|'
           << options.reference_rate << '|' << test.id << '|' << test.confinement
           << '|' << test.strain_rate;
