@@ -10,7 +10,9 @@
 //    rate dependence (tests at two rates), each hidden alone, are named
 //    first, the final set is exactly that effect, and its value is
 //    recovered within 3 standard errors;
-//  - pair: softening with pressure-dependent strength gives both;
+//  - pair: softening with pressure-dependent strength gives both, and
+//    softening with the ductility that needs it gives both in that order;
+//    the tension cut-off, with no tension in these tests, is NOT TESTABLE;
 //  - the run cache: the softening case run again makes no forward run and
 //    gives the same fit;
 //  - decoy: a Poisson's ratio of 0.35 in the truth (not a base parameter,
@@ -191,6 +193,23 @@ main(int argc, char **argv)
     log.check("pair: both named",
               named == std::vector<std::string>{"post-peak softening",
                                                 "pressure-dependent strength"});
+  }
+
+  {
+    // A pair in which one effect needs the other first.
+    const auto result = run_case(
+      {"chain",
+       "post-peak softening : 0.5, confinement-dependent ductility : 1",
+       {}});
+    log.check("softening then ductility: both named, in that order",
+              result.named_effects ==
+                std::vector<std::string>{"post-peak softening",
+                                         "confinement-dependent ductility"});
+    bool no_tension = false;
+    for (const auto &s : result.rounds.back().scores)
+      if (s.effect == "tension cut-off")
+        no_tension = s.status == "NOT TESTABLE";
+    log.check("triaxial compression: tension cut-off NOT TESTABLE", no_tension);
   }
 
   {
