@@ -37,6 +37,95 @@ namespace rockcut
                              dealii::ParameterHandler::PRM |
                                dealii::ParameterHandler::KeepDeclarationOrder);
     }
+
+    /** Run a calibration; 2 if the fit did not converge. */
+    int
+    run_calibration(const RunParameters &parameters)
+    {
+      const auto fit =
+        calibration::run_calibration_mode(parameters, MPI_COMM_WORLD);
+      if (fit.converged)
+        return 0;
+      if (is_root())
+        std::cerr << "rockcut: the calibration did not converge: " << fit.report
+                  << std::endl;
+      return 2;
+    }
+
+    /** Run the discrepancy workflow; 2 if one of its fits failed. */
+    int
+    run_discrepancy(const RunParameters &parameters)
+    {
+      const auto result =
+        discrepancy::run_discrepancy_mode(parameters, MPI_COMM_WORLD);
+      if (result.base_fit.converged && result.final_fit.converged)
+        return 0;
+      if (is_root())
+        std::cerr << "rockcut: a least-squares fit of the discrepancy "
+                     "workflow did not converge (see discrepancy_report.txt)"
+                  << std::endl;
+      return 2;
+    }
+
+    /** Run a parametric study; 2 if a case failed. */
+    int
+    run_study(const RunParameters &parameters)
+    {
+      unsigned int failed = 0;
+      for (const auto &r :
+           study::run_parametric_study(parameters, MPI_COMM_WORLD))
+        failed += r.status != "ok";
+      if (failed == 0)
+        return 0;
+      if (is_root())
+        std::cerr << "rockcut: " << failed
+                  << " case(s) of the parametric study did not converge or "
+                     "failed a self-check (see study.csv)"
+                  << std::endl;
+      return 2;
+    }
+
+    /** Run a cut; 4 if a self-check failed. */
+    int
+    run_cutting(const RunParameters &parameters)
+    {
+      const solver::RunResult result =
+        solver::run_simulation(parameters, MPI_COMM_WORLD);
+      for (const solver::Check &check : result.checks)
+        if (!check.passed)
+          {
+            if (is_root())
+              std::cerr << "rockcut: self-check failed: " << check.name << " = "
+                        << check.value << " exceeds " << check.bound
+                        << std::endl;
+            return 4;
+          }
+      return 0;
+    }
+
+    /** Run what 'Simulation type' selects and return the exit code. */
+    int
+    run_mode(const RunParameters &parameters)
+    {
+      switch (parameters.simulation_type)
+        {
+          case SimulationType::triaxial:
+            triaxial::run_triaxial_mode(parameters, MPI_COMM_WORLD);
+            return 0;
+          case SimulationType::calibration:
+            return run_calibration(parameters);
+          case SimulationType::synthetic_data:
+            discrepancy::run_synthetic_data_mode(parameters, MPI_COMM_WORLD);
+            return 0;
+          case SimulationType::discrepancy:
+            return run_discrepancy(parameters);
+          case SimulationType::parametric_study:
+            return run_study(parameters);
+          case SimulationType::cutting:
+            break;
+        }
+      return run_cutting(parameters);
+    }
   } // namespace
 
   int
@@ -59,68 +148,7 @@ namespace rockcut
           }
         if (argc != 2 || first.empty() || first[0] == '-')
           throw InputError(std::string("command line: ") + usage);
-        const RunParameters parameters = read_run_parameters(first);
-        if (parameters.simulation_type == SimulationType::triaxial)
-          {
-            triaxial::run_triaxial_mode(parameters, MPI_COMM_WORLD);
-            return 0;
-          }
-        if (parameters.simulation_type == SimulationType::calibration)
-          {
-            const auto fit =
-              calibration::run_calibration_mode(parameters, MPI_COMM_WORLD);
-            if (fit.converged)
-              return 0;
-            if (is_root())
-              std::cerr << "rockcut: the calibration did not converge: "
-                        << fit.report << std::endl;
-            return 2;
-          }
-        if (parameters.simulation_type == SimulationType::synthetic_data)
-          {
-            discrepancy::run_synthetic_data_mode(parameters, MPI_COMM_WORLD);
-            return 0;
-          }
-        if (parameters.simulation_type == SimulationType::discrepancy)
-          {
-            const auto result =
-              discrepancy::run_discrepancy_mode(parameters, MPI_COMM_WORLD);
-            if (result.base_fit.converged && result.final_fit.converged)
-              return 0;
-            if (is_root())
-              std::cerr << "rockcut: a least-squares fit of the discrepancy "
-                           "workflow did not converge (see "
-                           "discrepancy_report.txt)"
-                        << std::endl;
-            return 2;
-          }
-        if (parameters.simulation_type == SimulationType::parametric_study)
-          {
-            unsigned int failed = 0;
-            for (const auto &r :
-                 study::run_parametric_study(parameters, MPI_COMM_WORLD))
-              failed += r.status != "ok";
-            if (failed == 0)
-              return 0;
-            if (is_root())
-              std::cerr << "rockcut: " << failed
-                        << " case(s) of the parametric study did not converge "
-                           "or failed a self-check (see study.csv)"
-                        << std::endl;
-            return 2;
-          }
-        const solver::RunResult result =
-          solver::run_simulation(parameters, MPI_COMM_WORLD);
-        for (const solver::Check &check : result.checks)
-          if (!check.passed)
-            {
-              if (is_root())
-                std::cerr << "rockcut: self-check failed: " << check.name
-                          << " = " << check.value << " exceeds " << check.bound
-                          << std::endl;
-              return 4;
-            }
-        return 0;
+        return run_mode(read_run_parameters(first));
       }
     catch (const InputError &error)
       {
