@@ -41,34 +41,65 @@ namespace rockcut
       }
     } // namespace
 
+    namespace
+    {
+      /** The parameter sets of forward differences in @p indices. */
+      std::vector<std::vector<double>>
+      shifted_sets(const ParametricModel           &model,
+                   const std::vector<double>       &values,
+                   const std::vector<unsigned int> &indices)
+      {
+        std::vector<std::vector<double>> sets;
+        for (const unsigned int j : indices)
+          {
+            std::vector<double> shifted = values;
+            shifted[j] += signed_step(model.parameters()[j], values[j]);
+            sets.push_back(shifted);
+          }
+        return sets;
+      }
+
+      /**
+       * Weighted difference quotients from the predictions of the shifted
+       * sets, which start at @p predictions[first].
+       */
+      Columns
+      difference_quotients(const ParametricModel                  &model,
+                           const std::vector<double>              &values,
+                           const std::vector<unsigned int>        &indices,
+                           const std::vector<double>              &base,
+                           const std::vector<std::vector<double>> &predictions,
+                           const unsigned int                      first)
+      {
+        const auto &observations = model.observations();
+        Columns     columns;
+        for (unsigned int c = 0; c < indices.size(); ++c)
+          {
+            const double h =
+              signed_step(model.parameters()[indices[c]], values[indices[c]]);
+            std::vector<double> column(observations.size());
+            for (unsigned int i = 0; i < column.size(); ++i)
+              column[i] = (predictions[first + c][i] - base[i]) /
+                          (h * observations[i].sigma);
+            columns.push_back(column);
+          }
+        return columns;
+      }
+    } // namespace
+
     Columns
     weighted_sensitivities(const ParametricModel           &model,
                            const std::vector<double>       &values,
                            const std::vector<unsigned int> &indices,
                            const std::vector<double>       &base_prediction)
     {
-      const auto                      &parameters = model.parameters();
-      std::vector<std::vector<double>> sets;
-      for (const unsigned int j : indices)
-        {
-          std::vector<double> shifted = values;
-          shifted[j] += signed_step(parameters[j], values[j]);
-          sets.push_back(shifted);
-        }
-      const auto predictions  = model.predict(sets);
-      const auto observations = model.observations();
-      Columns    columns;
-      for (unsigned int c = 0; c < indices.size(); ++c)
-        {
-          const double h =
-            signed_step(parameters[indices[c]], values[indices[c]]);
-          std::vector<double> column(observations.size());
-          for (unsigned int i = 0; i < column.size(); ++i)
-            column[i] = (predictions[c][i] - base_prediction[i]) /
-                        (h * observations[i].sigma);
-          columns.push_back(column);
-        }
-      return columns;
+      return difference_quotients(model,
+                                  values,
+                                  indices,
+                                  base_prediction,
+                                  model.predict(
+                                    shifted_sets(model, values, indices)),
+                                  0);
     }
 
     namespace
@@ -109,15 +140,23 @@ namespace rockcut
                  double              *residuals,
                  double             **jacobians) const override
         {
-          const std::vector<double> values     = full(x[0]);
-          const std::vector<double> prediction = model.predict({values})[0];
-          const std::vector<double> r = weighted_residual(model, prediction);
+          // The residual and (if asked) the Jacobian's runs go to the model
+          // in one batch, which balances them better over the ranks.
+          const std::vector<double> values = full(x[0]);
+          const bool jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+          std::vector<std::vector<double>> sets = {values};
+          if (jacobian)
+            for (const auto &set : shifted_sets(model, values, fitted))
+              sets.push_back(set);
+          const auto                predictions = model.predict(sets);
+          const std::vector<double> r =
+            weighted_residual(model, predictions[0]);
           for (unsigned int i = 0; i < r.size(); ++i)
             residuals[i] = -r[i];
-          if (jacobians && jacobians[0])
+          if (jacobian)
             {
-              const Columns columns =
-                weighted_sensitivities(model, values, fitted, prediction);
+              const Columns columns = difference_quotients(
+                model, values, fitted, predictions[0], predictions, 1);
               for (unsigned int i = 0; i < r.size(); ++i)
                 for (unsigned int c = 0; c < fitted.size(); ++c)
                   jacobians[0][i * fitted.size() + c] =

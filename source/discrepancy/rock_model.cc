@@ -214,14 +214,20 @@ namespace rockcut
       const unsigned int n_ranks =
         dealii::Utilities::MPI::n_mpi_processes(comm);
       const unsigned int n_obs = observed.size();
-      // One job per (parameter set, test), dealt round-robin to the ranks;
-      // a failed run (no convergence) gives NaN predictions.
+      // One job per (parameter set, test), dealt to the ranks back and
+      // forth (0, 1, ..., n-1, n-1, ..., 0, ...) so that tests whose cost
+      // grows with their index spread evenly; a failed run (no
+      // convergence) gives NaN predictions.
+      const auto owner = [](const unsigned int job, const unsigned int n) {
+        const unsigned int lap = job / n, place = job % n;
+        return lap % 2 == 0 ? place : n - 1 - place;
+      };
       std::vector<double> flat(parameter_sets.size() * n_obs, 0.0);
       unsigned int        job         = 0;
       const unsigned int  runs_before = local_runs, hits_before = local_hits;
       for (unsigned int s = 0; s < parameter_sets.size(); ++s)
         for (unsigned int t = 0; t < tests.size(); ++t, ++job)
-          if (job % n_ranks == rank)
+          if (owner(job, n_ranks) == rank)
             {
               std::vector<double> p;
               try
