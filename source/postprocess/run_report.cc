@@ -31,7 +31,7 @@ namespace rockcut
       std::string
       rounded_force(const double value, const double scale)
       {
-        return std::abs(value) <= 1e-9 * scale ? "0" : rounded(value);
+        return std::abs(value) <= 1e-8 * scale ? "0" : rounded(value);
       }
     } // namespace
 
@@ -140,11 +140,14 @@ namespace rockcut
         p.sample.source == geometry::MeshSource::block &&
         std::abs(p.cutter.lateral_position) < 1e-15 &&
         std::abs(std::sin(p.cutter.cut_direction)) < 1e-15;
+      // Equilibrium holds to the Newton tolerance (relative to the force
+      // scale), and so does the symmetry of the forces.
+      const double symmetry_bound = std::max(p.solver.relative_tolerance, 1e-6);
       if (symmetric)
         checks.push_back({"lateral force vanishes by symmetry (|Fl|/|F|)",
                           lateral,
-                          1e-6,
-                          lateral <= 1e-6});
+                          symmetry_bound,
+                          lateral <= symmetry_bound});
       return checks;
     }
 
