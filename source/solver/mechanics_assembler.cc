@@ -191,9 +191,15 @@ namespace rockcut
       Vector<double> cell_residual;
       for (unsigned int c = 0; c < cell_residuals.size(); ++c)
         {
-          cell_residual = cell_residuals[c];
-          apply_friction_rows(cell_dofs[c], cell_residual, nullptr);
-          constraints.distribute_local_to_global(cell_residual,
+          // Copy a cell residual only when friction rows change it.
+          const Vector<double> *condensed_cell = &cell_residuals[c];
+          if (!friction_dofs.empty())
+            {
+              cell_residual = cell_residuals[c];
+              apply_friction_rows(cell_dofs[c], cell_residual, nullptr);
+              condensed_cell = &cell_residual;
+            }
+          constraints.distribute_local_to_global(*condensed_cell,
                                                  cell_dofs[c],
                                                  condensed);
         }

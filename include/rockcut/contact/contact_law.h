@@ -58,6 +58,24 @@ namespace rockcut
     };
 
     /**
+     * The equations of a slipping node written with their friction:
+     * r - mu (n . r) s = 0 in each component, r the node's residual, n the
+     * contact normal and s the unit slip direction.
+     */
+    template <int dim>
+    struct FrictionRow
+    {
+      /** The node's dofs, one per component. */
+      std::array<types::global_dof_index, dim> dofs;
+      /** Contact normal n. */
+      Tensor<1, dim> normal;
+      /** Unit direction s of the friction force on the rock. */
+      Tensor<1, dim> direction;
+      /** Friction coefficient mu. */
+      double mu = 0;
+    };
+
+    /**
      * The primal-dual active set for Coulomb friction (Hueber, Stadler &
      * Wohlmuth; the frictionless case as in deal.II step-41/42). With the
      * contact pressure lambda = r . n / A and the tangential traction
@@ -76,24 +94,6 @@ namespace rockcut
      * a fixed point inside Newton's iteration. With mu = 0 every active
      * node slips without friction load, the frictionless active set.
      */
-    /**
-     * The equations of a slipping node written with their friction:
-     * r - mu (n . r) s = 0 in each component, r the node's residual, n the
-     * contact normal and s the unit slip direction.
-     */
-    template <int dim>
-    struct FrictionRow
-    {
-      /** The node's dofs, one per component. */
-      std::array<types::global_dof_index, dim> dofs;
-      /** Contact normal n. */
-      Tensor<1, dim> normal;
-      /** Unit direction s of the friction force on the rock. */
-      Tensor<1, dim> direction;
-      /** Friction coefficient mu. */
-      double mu = 0;
-    };
-
     template <int dim>
     class ContactActiveSet
     {
