@@ -176,13 +176,14 @@ main(int argc, char **argv)
              "disc_zero_sigma.csv\nend",
              {"Discrepancy/Observations file", "line 2", "sigma"});
   std::ofstream("disc_cutting.csv")
-    << "test_id,kind,confinement_Pa,strain_rate_per_s\nC,cutting,0,1e-5\n";
+    << "test_id,kind,confinement_Pa,strain_rate_per_s,back_rake_deg\n"
+       "C,cutting,0,1e-5,95\n";
   check_case(log,
-             "cutting test in the discrepancy workflow",
+             "cutting test with a back-rake of 95 deg",
              "set Simulation type = discrepancy\nsubsection Discrepancy\n set "
              "Tests file = disc_cutting.csv\n set Observations file = "
              "disc_zero_sigma.csv\nend",
-             {"Discrepancy/Tests file", "cutting", "allowed kind"});
+             {"Discrepancy/Tests file", "line 2", "back_rake_deg must be in"});
   check_case(log,
              "unknown hidden effect",
              "set Simulation type = synthetic data\nsubsection Synthetic "

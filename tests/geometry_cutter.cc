@@ -1,7 +1,8 @@
 // The PDC cutter's exact signed distance, closest point and normal at
 // hand-computed points, in 2D (cross-section) and 3D (solid of revolution),
 // for a cutter with D = 16 mm, d = 3 mm, a 0.4 mm x 45 deg chamfer and a
-// 20 deg back-rake; plus the sphere and flat punch, and ray gaps.
+// 20 deg back-rake; plus the sphere and flat punch, ray gaps, and the 2D
+// cutter's build-up wedge of crushed rock.
 #include <rockcut/geometry/obstacle.h>
 #include <rockcut/geometry/pdc_cutter.h>
 
@@ -230,6 +231,62 @@ namespace
                    -0.1,
                    Tensor<1, 2>({1, 0}));
   }
+
+  /**
+   * The build-up wedge (2D, t = 0.2 mm, DOC 1.27 mm): the triangle of the
+   * lowest point A (the origin), the face point F at the original surface
+   * and the point D = F + t n_face (n_face = -b, forward and down). Points
+   * in front of its front edge AD see it, points off the face above it see
+   * the bare cutter, and a vanishing wedge changes nothing.
+   */
+  void
+  check_build_up(rockcut_tests::Log &log)
+  {
+    geometry::CutterParameters p = cutter_parameters();
+    p.depth_of_cut               = 1.27 * mm;
+    p.build_up_thickness         = 0.2 * mm;
+    const geometry::PDCCutter<2> cutter(p);
+    log.check("build-up: the wedge exists", cutter.build_up() != nullptr);
+    // F: a = 0 and height 1.27 mm: s = (1.27 - C_y) / cos20 mm.
+    const double       s_top = (1.27 - (-0.4 * s20 + 8 * c20)) / c20;
+    const Point<2>     F     = world<2>(0, s_top);
+    const Point<2>     D     = world<2>(-0.2, s_top);
+    const Tensor<1, 2> along = D / D.norm(); // A is the origin
+    const Tensor<1, 2> n({along[1], -along[0]});
+    // A point 0.05 mm in front of AD, at 0.8 of its length: there AD lies
+    // in front of the face (the lower part of AD runs inside the chamfer),
+    // and the face is 0.13 mm away.
+    const Point<2> front = Point<2>(0.8 * D + 0.05 * mm * n);
+    check_point<2>(
+      log, cutter, "build-up: in front of its front edge", front, 0.05 * mm, n);
+    // Beyond D along the face normal: the wedge's corner D is nearest.
+    const Point<2> ahead = D + 0.1 * mm * direction<2>(-1, 0);
+    log.check_below("build-up: ahead of its top corner, distance",
+                    std::abs(cutter.project(ahead).signed_distance - 0.1 * mm),
+                    1e-12);
+    // On the face well above the wedge the bare cutter answers.
+    p.build_up_thickness = 0;
+    const geometry::PDCCutter<2> bare(p);
+    log.check("build-up: none without thickness", bare.build_up() == nullptr);
+    const Point<2> above = world<2>(-0.1, s_top + 2);
+    log.check_below("build-up: above the wedge as the bare cutter",
+                    std::abs(cutter.project(above).signed_distance -
+                             bare.project(above).signed_distance),
+                    1e-15);
+    log.check_below("build-up: bare cutter's face distance there",
+                    std::abs(bare.project(above).signed_distance - 0.1 * mm),
+                    1e-12);
+    // The wedge's front is a more negative rake face: D lies ahead of F.
+    log.check("build-up: the wedge's front leans forward of the face",
+              D[0] > F[0]);
+    // A vanishing wedge moves no distance by more than its thickness.
+    p.build_up_thickness = 1e-9 * mm;
+    const geometry::PDCCutter<2> thin(p);
+    log.check_below("build-up: a vanishing wedge leaves the distance",
+                    std::abs(thin.project(front).signed_distance -
+                             bare.project(front).signed_distance),
+                    2e-9 * mm);
+  }
 } // namespace
 
 int
@@ -243,5 +300,6 @@ main(int argc, char **argv)
   check_rounded_cutter<2>(log);
   check_rounded_cutter<3>(log);
   check_simple_obstacles(log);
+  check_build_up(log);
   return log.exit_code();
 }

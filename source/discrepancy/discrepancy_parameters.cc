@@ -89,6 +89,36 @@ namespace rockcut
                     "scales the strength by 1 + C ln(rate / this)). Unit: "
                     "1/s.");
       declare_entry(prm,
+                    "Fit tolerance",
+                    "1e-10",
+                    Patterns::Double(1e-16, 0.1),
+                    "Function and parameter tolerance of each least-squares "
+                    "fit (Ceres). Cutting tests make the misfit rough on "
+                    "small scales: use about 1e-4 with them, so that a fit "
+                    "stops once it no longer gains. Dimensionless.");
+      declare_entry(prm,
+                    "Cutting realisations",
+                    "4",
+                    Patterns::Integer(1, 100),
+                    "FE cuts per cutting test, their start positions "
+                    "staggered evenly over one groove cell; the prediction "
+                    "is their mean. Erosion removes whole cells, so one "
+                    "cut's window forces depend on where the cells lie "
+                    "relative to the cutter; the mean averages that out. "
+                    "The cut itself is that of the prm's subsections Rock "
+                    "sample, Mesh refinement, Cutter, Contact, Erosion, "
+                    "Solver and Loading (a coarse 2D mesh is meant), with "
+                    "the back-rake, chamfer, depth of cut and pressure of "
+                    "tests.csv. No unit.");
+      declare_entry(prm,
+                    "Cutting window start",
+                    "0.3",
+                    Patterns::Double(0, 0.95),
+                    "Start of the force window of a cutting test, as a "
+                    "fraction of 'Cutter/Cut length' (a fixed window: the "
+                    "automatic one moves with the parameters). "
+                    "Dimensionless.");
+      declare_entry(prm,
                     "Cache runs",
                     "true",
                     Patterns::Bool(),
@@ -116,8 +146,11 @@ namespace rockcut
       characteristic_length =
         units::parse_quantity(prm.get("Characteristic length"),
                               units::Quantity::length);
-      reference_rate = prm.get_double("Reference strain rate");
-      cache          = prm.get_bool("Cache runs");
+      reference_rate       = prm.get_double("Reference strain rate");
+      cache                = prm.get_bool("Cache runs");
+      fit_tolerance        = prm.get_double("Fit tolerance");
+      cutting_realisations = prm.get_integer("Cutting realisations");
+      cutting_window_start = prm.get_double("Cutting window start");
       prm.leave_subsection();
     }
 
@@ -180,6 +213,38 @@ namespace rockcut
                     "1-sigma noise of the volumetric strain; 0 leaves the "
                     "volumetric channel out. Dimensionless.");
       declare_entry(prm,
+                    "Cutting steps factor",
+                    "1",
+                    Patterns::Integer(1, 100),
+                    "The cut of a cutting test runs this many times "
+                    "'Loading/Cut steps'. The synthetic cuts start half a "
+                    "realisation spacing from the fit's, so that none of "
+                    "them is one of the fit's. Beware: with damage, the "
+                    "window forces of an eroding cut change with the step "
+                    "size by more than the library's effects (doc/"
+                    "discrepancy.md), so a factor above 1 makes data that "
+                    "no effect explains. No unit.");
+      declare_entry(prm,
+                    "Cutting realisations",
+                    "8",
+                    Patterns::Integer(1, 100),
+                    "Staggered cuts whose mean is a cutting test's true "
+                    "force (see 'Discrepancy/Cutting realisations'). No "
+                    "unit.");
+      declare_entry(prm,
+                    "Force noise",
+                    "10",
+                    Patterns::Double(0, 1e9),
+                    "Absolute part of the 1-sigma Gaussian noise of the "
+                    "window-mean cutting and normal forces. Unit: N (no "
+                    "suffix).");
+      declare_entry(prm,
+                    "Relative force noise",
+                    "0.04",
+                    Patterns::Double(0, 1),
+                    "Relative part (times the force) of the force noise. "
+                    "Dimensionless.");
+      declare_entry(prm,
                     "Seed",
                     "1",
                     Patterns::Integer(0),
@@ -230,6 +295,10 @@ namespace rockcut
       relative_stress_noise = prm.get_double("Relative stress noise");
       volumetric_noise      = prm.get_double("Volumetric strain noise");
       seed                  = prm.get_integer("Seed");
+      cutting_steps_factor  = prm.get_integer("Cutting steps factor");
+      cutting_realisations  = prm.get_integer("Cutting realisations");
+      force_noise           = prm.get_double("Force noise");
+      relative_force_noise  = prm.get_double("Relative force noise");
       prm.leave_subsection();
     }
   } // namespace discrepancy

@@ -1,4 +1,5 @@
 #include <rockcut/discrepancy/discrepancy_report.h>
+#include <rockcut/discrepancy/observations.h>
 #include <rockcut/postprocess/gnuplot.h>
 
 #include <cmath>
@@ -201,19 +202,36 @@ namespace rockcut
                     << predicted(result.final_fit, i) * scale << '\n';
               }
           std::ofstream gp(directory + name + ".gp");
-          gp
-            << postprocess::gnuplot_header(name,
-                                           "test " + test +
-                                             ": data, base and final model",
-                                           "axial strain",
-                                           "deviatoric stress (MPa)")
-            << "plot '" << name
-            << ".csv' every ::1 using (strcol(1) eq 'deviatoric_stress' ? $2 : "
-               "1/0):3:4 with yerrorbars pt 7 ps 0.5 title 'data', '' "
-               "every ::1 using (strcol(1) eq 'deviatoric_stress' ? $2 : 1/0):5 "
-               "with lines lw 2 dt 2 title 'base model', '' every ::1 using "
-               "(strcol(1) eq 'deviatoric_stress' ? $2 : 1/0):6 with lines lw 2 "
-               "title 'final model'\n";
+          bool          cutting = false;
+          for (const auto &o : obs)
+            cutting =
+              cutting || (o.test_id == test && is_cutting_channel(o.channel));
+          if (cutting)
+            gp << postprocess::gnuplot_header(name,
+                                              "cutting test " + test +
+                                                ": data, base and final model",
+                                              "window mean",
+                                              "force (N)")
+               << "set xrange [-0.5:1.5]\nset key outside\n"
+               << "plot '" << name
+               << ".csv' every ::1 using ($0):3:4:xtic(1) with yerrorbars pt 7 "
+                  "ps 1 title 'data', '' every ::1 using ($0):5 with points pt "
+                  "4 ps 2 title 'base model', '' every ::1 using ($0):6 with "
+                  "points pt 6 ps 2 title 'final model'\n";
+          else
+            gp
+              << postprocess::gnuplot_header(name,
+                                             "test " + test +
+                                               ": data, base and final model",
+                                             "axial strain",
+                                             "deviatoric stress (MPa)")
+              << "plot '" << name
+              << ".csv' every ::1 using (strcol(1) eq 'deviatoric_stress' ? $2 : "
+                 "1/0):3:4 with yerrorbars pt 7 ps 0.5 title 'data', '' "
+                 "every ::1 using (strcol(1) eq 'deviatoric_stress' ? $2 : 1/0):5 "
+                 "with lines lw 2 dt 2 title 'base model', '' every ::1 using "
+                 "(strcol(1) eq 'deviatoric_stress' ? $2 : 1/0):6 with lines lw 2 "
+                 "title 'final model'\n";
           csv.close();
           gp.close();
           const std::string failure = postprocess::run_gnuplot(directory, name);

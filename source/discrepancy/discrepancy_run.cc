@@ -36,6 +36,8 @@ namespace rockcut
           for (const std::string channel :
                {"deviatoric_stress", "volumetric_strain"})
             {
+              if (t.kind == TestKind::cutting)
+                break;
               if (channel == "volumetric_strain" && p.volumetric_noise <= 0)
                 continue;
               for (unsigned int j = 1; j <= p.points_per_curve; ++j)
@@ -48,7 +50,43 @@ namespace rockcut
                   grid.push_back(o);
                 }
             }
+        for (const auto &t : tests)
+          if (t.kind == TestKind::cutting)
+            for (const std::string channel : {"cutting_force", "normal_force"})
+              {
+                ObservationInfo o;
+                o.test_id = t.id;
+                o.channel = channel;
+                o.block   = "steady";
+                grid.push_back(o);
+              }
         return grid;
+      }
+
+      /**
+       * The rock model's options for the tests of @p parameters: the
+       * material-point and cut settings, and the cut of the prm if a test
+       * is a cutting test (with larger base finite-difference steps).
+       */
+      RockModelOptions
+      model_options(const RunParameters                  &parameters,
+                    const std::vector<TestSpecification> &tests)
+      {
+        const auto      &p = parameters.discrepancy;
+        RockModelOptions options;
+        options.strain_steps          = p.strain_steps;
+        options.characteristic_length = p.characteristic_length;
+        options.reference_rate        = p.reference_rate;
+        options.cutting.realisations  = p.cutting_realisations;
+        options.cutting.window_start  = p.cutting_window_start;
+        for (const auto &t : tests)
+          if (t.kind == TestKind::cutting)
+            {
+              options.cutting_setup =
+                std::make_shared<const RunParameters>(parameters);
+              options.base_step_fraction = 0.02;
+            }
+        return options;
       }
 
       /**
@@ -78,7 +116,7 @@ namespace rockcut
               block_at[{grid[i].test_id, grid[i].x}] = grid[i].block;
             }
         for (auto &o : grid)
-          if (o.channel != "deviatoric_stress")
+          if (o.channel == "volumetric_strain")
             o.block = block_at[{o.test_id, o.x}];
       }
     } // namespace
@@ -93,11 +131,11 @@ namespace rockcut
       std::vector<std::string>     names;
       for (const auto &hidden : p.hidden_effects)
         names.push_back(hidden.first);
-      RockModelOptions options;
-      options.strain_steps = p.strain_steps;
-      options.characteristic_length =
-        parameters.discrepancy.characteristic_length;
-      options.reference_rate = parameters.discrepancy.reference_rate;
+      RockModelOptions options     = model_options(parameters, tests);
+      options.strain_steps         = p.strain_steps;
+      options.cutting.realisations = p.cutting_realisations;
+      options.cutting.steps_factor = p.cutting_steps_factor;
+      options.cutting.phase        = 0.5;
       const RockModel     truth_model(parameters.material,
                                   {"initial strength"},
                                   names,
@@ -126,6 +164,8 @@ namespace rockcut
           grid[i].sigma =
             grid[i].channel == "deviatoric_stress" ?
               p.stress_noise + p.relative_stress_noise * std::abs(truth[i]) :
+            is_cutting_channel(grid[i].channel) ?
+              p.force_noise + p.relative_force_noise * std::abs(truth[i]) :
               p.volumetric_noise;
           grid[i].value = truth[i] + grid[i].sigma * noise(random);
         }
@@ -160,11 +200,8 @@ namespace rockcut
         postprocess::prepare_output_directory(parameters.output,
                                               parameters.parameter_file,
                                               comm);
-      RockModelOptions options;
-      options.strain_steps          = p.strain_steps;
-      options.characteristic_length = p.characteristic_length;
-      options.reference_rate        = p.reference_rate;
-      options.base_key              = file_text(directory + "original.prm");
+      RockModelOptions options = model_options(parameters, tests);
+      options.base_key         = file_text(directory + "original.prm");
       if (p.cache)
         {
           options.cache_directory = directory + "cache";
@@ -182,6 +219,7 @@ namespace rockcut
       WorkflowOptions workflow;
       workflow.significance       = p.significance;
       workflow.max_rounds         = p.max_rounds;
+      workflow.fit_tolerance      = p.fit_tolerance;
       const WorkflowResult result = run_workflow(model, workflow);
       const double         seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)

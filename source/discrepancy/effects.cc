@@ -265,6 +265,68 @@ namespace rockcut
             c.material.damage.tensile_strength = 1 / v[0];
         }
       };
+
+      /**
+       * An effect of the cutter-rock interface, which only cutting tests
+       * see.
+       */
+      class InterfaceEffect : public LibraryEffect
+      {
+      public:
+        using LibraryEffect::LibraryEffect;
+        std::vector<TestKind>
+        affected_kinds() const override
+        {
+          return {TestKind::cutting};
+        }
+      };
+
+      /**
+       * Cutter-rock interface friction: Coulomb friction on the cutter face
+       * and chamfer, the coefficient of 'Contact/Friction coefficient'
+       * raised by the parameter.
+       */
+      class InterfaceFriction : public InterfaceEffect
+      {
+      public:
+        InterfaceFriction()
+          : InterfaceEffect(
+              "interface friction",
+              "Coulomb friction between cutter and rock: the "
+              "friction coefficient grows by the parameter",
+              effect_parameter("added friction coefficient", 1.0, 0.15, "", 1))
+        {}
+        void
+        apply(const std::vector<double> &v,
+              ModelConfiguration        &c) const override
+        {
+          c.interface_friction += v[0];
+        }
+      };
+
+      /**
+       * Crushed-material build-up on the cutter face: a rigid wedge of
+       * compacted crushed rock on the face, the parameter its thickness at
+       * the original surface ('Cutter/Build-up thickness').
+       */
+      class BuildUp : public InterfaceEffect
+      {
+      public:
+        BuildUp()
+          : InterfaceEffect(
+              "build-up",
+              "crushed rock built up on the cutter face: a "
+              "wedge as thick as the parameter at the original "
+              "surface, a more negative rake face",
+              effect_parameter("build-up thickness", 1e-3, 0.1e-3, "mm", 1e3))
+        {}
+        void
+        apply(const std::vector<double> &v,
+              ModelConfiguration        &c) const override
+        {
+          c.build_up_thickness += v[0];
+        }
+      };
     } // namespace
 
     ROCKCUT_REGISTER_EFFECT(PressureDependentStrength,
@@ -275,5 +337,7 @@ namespace rockcut
                             "confinement-dependent ductility")
     ROCKCUT_REGISTER_EFFECT(RateDependence, "rate dependence")
     ROCKCUT_REGISTER_EFFECT(TensionCutOff, "tension cut-off")
+    ROCKCUT_REGISTER_EFFECT(InterfaceFriction, "interface friction")
+    ROCKCUT_REGISTER_EFFECT(BuildUp, "build-up")
   } // namespace discrepancy
 } // namespace rockcut

@@ -3,6 +3,7 @@
 #include <rockcut/discrepancy/observations.h>
 #include <rockcut/parameters/input_error.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -29,8 +30,17 @@ namespace rockcut
             line = dealii::Utilities::trim(line);
             if (line.empty() || line[0] == '#')
               continue;
-            rows.emplace_back(number,
-                              dealii::Utilities::split_string_list(line, ','));
+            // Split at every comma, keeping empty cells (also trailing
+            // ones, which split_string_list drops).
+            std::vector<std::string> cells(1);
+            for (const char c : line)
+              if (c == ',')
+                cells.emplace_back();
+              else
+                cells.back() += c;
+            for (auto &cell : cells)
+              cell = dealii::Utilities::trim(cell);
+            rows.emplace_back(number, cells);
           }
         if (rows.empty())
           throw InputError(entry + ": '" + filename + "' has no header");
@@ -93,15 +103,43 @@ namespace rockcut
       double
       unit_factor(const std::string &unit, const std::string &where)
       {
-        static const std::map<std::string, double> factors = {
-          {"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}, {"1", 1}};
-        const auto found = factors.find(unit);
+        static const std::map<std::string, double> factors = {{"Pa", 1},
+                                                              {"kPa", 1e3},
+                                                              {"MPa", 1e6},
+                                                              {"GPa", 1e9},
+                                                              {"N", 1},
+                                                              {"kN", 1e3},
+                                                              {"1", 1}};
+        const auto                                 found   = factors.find(unit);
         if (found == factors.end())
           throw InputError(where + ": unit '" + unit +
-                           "' is not one of Pa, kPa, MPa, GPa, 1");
+                           "' is not one of Pa, kPa, MPa, GPa, N, kN, 1");
         return found->second;
       }
+
+      /**
+       * The number in column @p name of @p cells times @p factor, NaN if
+       * the column is absent or the cell empty.
+       */
+      double
+      optional_number(const std::vector<std::string>            &cells,
+                      const std::map<std::string, unsigned int> &index,
+                      const std::string                         &name,
+                      const double                               factor,
+                      const std::string                         &where)
+      {
+        const auto found = index.find(name);
+        if (found == index.end() || cells[found->second].empty())
+          return std::numeric_limits<double>::quiet_NaN();
+        return factor * number(cells[found->second], where);
+      }
     } // namespace
+
+    bool
+    is_cutting_channel(const std::string &channel)
+    {
+      return channel == "cutting_force" || channel == "normal_force";
+    }
 
     std::vector<TestSpecification>
     read_tests(const std::string &filename, const std::string &entry)
@@ -123,15 +161,20 @@ namespace rockcut
             throw InputError(where + ": test_id '" + test.id +
                              "' appears twice");
           const std::string kind = cells[index.at("kind")];
-          if (kind == "cutting")
-            throw InputError(
-              where +
-              ": cutting tests are not supported by the discrepancy "
-              "workflow yet (its forward model runs triaxial tests at a "
-              "material point); allowed kind: triaxial");
-          if (kind != "triaxial")
+          if (kind != "triaxial" && kind != "cutting")
             throw InputError(where + ": kind '" + kind +
                              "' is not 'triaxial' or 'cutting'");
+          test.kind =
+            kind == "cutting" ? TestKind::cutting : TestKind::triaxial;
+          test.back_rake =
+            optional_number(cells, index, "back_rake_deg", M_PI / 180, where);
+          test.chamfer = optional_number(cells, index, "chamfer_m", 1, where);
+          test.depth_of_cut =
+            optional_number(cells, index, "depth_of_cut_m", 1, where);
+          if (test.back_rake < 0 || test.back_rake >= M_PI / 2 ||
+              test.chamfer < 0 || test.depth_of_cut <= 0)
+            throw InputError(where + ": back_rake_deg must be in [0, 90), "
+                                     "chamfer_m >= 0 and depth_of_cut_m > 0");
           test.confinement = number(cells[index.at("confinement_Pa")], where);
           test.strain_rate =
             number(cells[index.at("strain_rate_per_s")], where);
@@ -150,12 +193,24 @@ namespace rockcut
                 const std::vector<TestSpecification> &tests)
     {
       std::ofstream out(filename);
-      out << "test_id,kind,confinement_Pa,strain_rate_per_s\n"
+      out << "test_id,kind,confinement_Pa,strain_rate_per_s,back_rake_deg,"
+             "chamfer_m,depth_of_cut_m\n"
           << std::setprecision(12);
+      const auto cell = [&out](const double value, const double factor) {
+        out << ',';
+        if (std::isfinite(value))
+          out << value * factor;
+      };
       for (const auto &t : tests)
-        out << t.id << ','
-            << (t.kind == TestKind::triaxial ? "triaxial" : "cutting") << ','
-            << t.confinement << ',' << t.strain_rate << '\n';
+        {
+          out << t.id << ','
+              << (t.kind == TestKind::triaxial ? "triaxial" : "cutting") << ','
+              << t.confinement << ',' << t.strain_rate;
+          cell(t.back_rake, 180 / M_PI);
+          cell(t.chamfer, 1);
+          cell(t.depth_of_cut, 1);
+          out << '\n';
+        }
     }
 
     std::vector<ObservationInfo>
@@ -168,15 +223,13 @@ namespace rockcut
         columns(rows.front().second,
                 {"test_id", "channel", "x", "y", "unit", "sigma", "block"},
                 entry + " ('" + filename + "')");
-      std::set<std::string> ids;
+      std::map<std::string, TestKind> kinds;
       for (const auto &t : tests)
-        ids.insert(t.id);
-      const std::set<std::string>  channels = {"deviatoric_stress",
-                                               "volumetric_strain"};
-      const std::set<std::string>  blocks   = {"pre-peak",
-                                               "peak",
-                                               "post-peak",
-                                               "steady"};
+        kinds[t.id] = t.kind;
+      const std::set<std::string>  blocks = {"pre-peak",
+                                             "peak",
+                                             "post-peak",
+                                             "steady"};
       std::vector<ObservationInfo> observations;
       for (unsigned int r = 1; r < rows.size(); ++r)
         {
@@ -186,12 +239,19 @@ namespace rockcut
           o.test_id = cells[index.at("test_id")];
           o.channel = cells[index.at("channel")];
           o.block   = cells[index.at("block")];
-          if (ids.count(o.test_id) == 0)
+          if (kinds.count(o.test_id) == 0)
             throw InputError(where + ": test_id '" + o.test_id +
                              "' is not in the tests file");
-          if (channels.count(o.channel) == 0)
+          const bool cutting = kinds.at(o.test_id) == TestKind::cutting;
+          if (cutting && !is_cutting_channel(o.channel))
             throw InputError(where + ": channel '" + o.channel +
-                             "' is not deviatoric_stress or volumetric_strain");
+                             "' of a cutting test is not cutting_force or "
+                             "normal_force");
+          if (!cutting && o.channel != "deviatoric_stress" &&
+              o.channel != "volumetric_strain")
+            throw InputError(where + ": channel '" + o.channel +
+                             "' of a triaxial test is not deviatoric_stress "
+                             "or volumetric_strain");
           if (blocks.count(o.block) == 0)
             throw InputError(where + ": block '" + o.block +
                              "' is not pre-peak, peak, post-peak or steady");
@@ -217,8 +277,11 @@ namespace rockcut
       out << "test_id,channel,x,y,unit,sigma,block\n" << std::setprecision(12);
       for (const auto &o : observations)
         out << o.test_id << ',' << o.channel << ',' << o.x << ',' << o.value
-            << ',' << (o.channel == "deviatoric_stress" ? "Pa" : "1") << ','
-            << o.sigma << ',' << o.block << '\n';
+            << ','
+            << (o.channel == "deviatoric_stress" ? "Pa" :
+                is_cutting_channel(o.channel)    ? "N" :
+                                                   "1")
+            << ',' << o.sigma << ',' << o.block << '\n';
     }
   } // namespace discrepancy
 } // namespace rockcut

@@ -83,9 +83,9 @@ namespace rockcut
           m.start = p.start;
           m.lower = p.lower;
           m.upper = p.upper;
-          m.step =
-            std::max(1e-4 * std::abs(p.start), 1e-6 * (p.upper - p.lower));
-          m.unit        = p.unit;
+          m.step  = std::max(options.base_step_fraction * std::abs(p.start),
+                            1e-6 * (p.upper - p.lower));
+          m.unit  = p.unit;
           m.unit_factor = p.unit_factor;
           model_parameters.push_back(m);
         }
@@ -113,6 +113,10 @@ namespace rockcut
             }
           effect_list.push_back(std::move(effect));
         }
+      for (const auto &test : tests)
+        if (test.kind == TestKind::cutting && !options.cutting_setup)
+          throw InputError("Discrepancy/Tests file: test '" + test.id +
+                           "' is a cutting test, but no cut is set up");
     }
 
     ModelConfiguration
@@ -135,17 +139,77 @@ namespace rockcut
     }
 
     std::vector<double>
-    RockModel::run_test(const std::vector<double> &values,
+    RockModel::run_triaxial(const ModelConfiguration &configuration,
+                            const double              rate_factor,
+                            const unsigned int        t) const
+    {
+      material::MaterialParameters material = configuration.material;
+      for (auto &point : material.hardening.table)
+        point.second *= rate_factor;
+      double max_strain = 0;
+      for (const unsigned int i : by_test[t])
+        max_strain = std::max(max_strain, observed[i].x);
+      const auto curve =
+        triaxial::run_triaxial_test(material::make_rock_law(material),
+                                    tests[t].confinement,
+                                    max_strain,
+                                    options.strain_steps,
+                                    options.characteristic_length);
+      std::vector<double> prediction;
+      for (const unsigned int i : by_test[t])
+        {
+          const auto at = triaxial::interpolate(curve, observed[i].x);
+          prediction.push_back(
+            observed[i].channel == "deviatoric_stress" ? at.first : at.second);
+        }
+      return prediction;
+    }
+
+    std::vector<double>
+    RockModel::run_cutting(const ModelConfiguration &configuration,
+                           const double              rate_factor,
+                           const unsigned int        t) const
+    {
+      const CuttingPrediction cut = run_cutting_test(*options.cutting_setup,
+                                                     tests[t],
+                                                     configuration,
+                                                     rate_factor,
+                                                     options.cutting);
+      std::vector<double>     prediction;
+      for (const unsigned int i : by_test[t])
+        prediction.push_back(observed[i].channel == "cutting_force" ?
+                               cut.cutting_force :
+                               cut.normal_force);
+      return prediction;
+    }
+
+    std::vector<double>
+    RockModel::run_test(const std::vector<double> &all_values,
                         const unsigned int         t) const
     {
       const TestSpecification &test = tests[t];
-      std::ostringstream       key;
+      // The parameters of effects that cannot change this kind of test are
+      // set to 0, so that their sensitivity runs are served by the cache.
+      std::vector<double> values = all_values;
+      unsigned int        k      = fit.parameters().size();
+      for (const auto &effect : effect_list)
+        {
+          const auto         kinds = effect->affected_kinds();
+          const unsigned int n     = effect->parameters().size();
+          if (std::find(kinds.begin(), kinds.end(), test.kind) == kinds.end())
+            std::fill(values.begin() + k, values.begin() + k + n, 0.0);
+          k += n;
+        }
+      std::ostringstream key;
       // One line: the prm text enters through its hash.
       key << std::setprecision(17) << stable_hash(options.base_key) << '|'
           << material_fingerprint(fit.apply(fit.start_values())) << '|'
           << options.strain_steps << '|' << options.characteristic_length << '|'
           << options.reference_rate << '|' << test.id << '|' << test.confinement
-          << '|' << test.strain_rate;
+          << '|' << test.strain_rate << '|' << test.back_rake << '|'
+          << test.chamfer << '|' << test.depth_of_cut << '|'
+          << options.cutting.realisations << '|' << options.cutting.window_start
+          << '|' << options.cutting.steps_factor;
       for (const double v : values)
         key << '|' << v;
       for (const unsigned int i : by_test[t])
@@ -173,28 +237,13 @@ namespace rockcut
             }
         }
 
-      ModelConfiguration c = configuration(values);
-      const double       factor =
+      const ModelConfiguration c = configuration(values);
+      const double             factor =
         1 + c.rate_sensitivity * std::log(test.strain_rate / c.reference_rate);
       if (!(factor > 0))
         throw std::runtime_error("the rate factor is not positive");
-      for (auto &point : c.material.hardening.table)
-        point.second *= factor;
-      double max_strain = 0;
-      for (const unsigned int i : by_test[t])
-        max_strain = std::max(max_strain, observed[i].x);
-      const auto curve =
-        triaxial::run_triaxial_test(material::make_rock_law(c.material),
-                                    test.confinement,
-                                    max_strain,
-                                    options.strain_steps,
-                                    options.characteristic_length);
-      for (const unsigned int i : by_test[t])
-        {
-          const auto at = triaxial::interpolate(curve, observed[i].x);
-          prediction.push_back(
-            observed[i].channel == "deviatoric_stress" ? at.first : at.second);
-        }
+      prediction = test.kind == TestKind::cutting ? run_cutting(c, factor, t) :
+                                                    run_triaxial(c, factor, t);
       ++local_runs;
       if (!file.empty())
         {

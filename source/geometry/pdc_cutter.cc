@@ -97,6 +97,18 @@ namespace rockcut
         "edges) are rounded, as an edge hone. It keeps the contact normal "
         "continuous; 0 gives sharp edges. Must be below half the shortest "
         "edge of the profile. Unit: length.");
+      declare_entry(
+        prm,
+        "Build-up thickness",
+        "0 mm",
+        QuantityPattern(Quantity::length, 0, 2e-3),
+        "Crushed rock built up on the cutter face (2D only): a rigid wedge "
+        "moving with the cutter, on the face from the cutting edge (the "
+        "lowest point), where it is thin, to the face point at the original "
+        "surface, where it is this thick along the face normal. Its front is "
+        "a more negative rake face; the rock meets the union of cutter and "
+        "wedge. The DEM keeps such material ahead of the cutter, while "
+        "element erosion removes it. 0: none. Unit: length.");
       declare_entry(prm,
                     "Lateral position",
                     "0 mm",
@@ -117,17 +129,18 @@ namespace rockcut
       const auto angle = [&](const char *name) {
         return units::parse_quantity(prm.get(name), Quantity::angle);
       };
-      diameter         = length("Diameter");
-      thickness        = length("Thickness");
-      chamfer_size     = length("Chamfer size");
-      chamfer_angle    = angle("Chamfer angle");
-      back_rake_angle  = angle("Back rake angle");
-      depth_of_cut     = length("Depth of cut");
-      cut_direction    = angle("Cut direction");
-      cut_length       = length("Cut length");
-      initial_position = length("Initial position");
-      lateral_position = length("Lateral position");
-      edge_radius      = length("Edge radius");
+      diameter           = length("Diameter");
+      thickness          = length("Thickness");
+      chamfer_size       = length("Chamfer size");
+      chamfer_angle      = angle("Chamfer angle");
+      back_rake_angle    = angle("Back rake angle");
+      depth_of_cut       = length("Depth of cut");
+      cut_direction      = angle("Cut direction");
+      cut_length         = length("Cut length");
+      initial_position   = length("Initial position");
+      lateral_position   = length("Lateral position");
+      edge_radius        = length("Edge radius");
+      build_up_thickness = length("Build-up thickness");
       prm.leave_subsection();
 
       require(chamfer_size < thickness,
@@ -278,6 +291,37 @@ namespace rockcut
           lowest = v;
       face_centre = Point<dim>(-(lowest[0] * e_axis + lowest[1] * e_face_up));
       face_centre[1] += p.edge_radius;
+      set_up_build_up(p);
+    }
+
+    template <int dim>
+    void
+    PDCCutter<dim>::set_up_build_up(const CutterParameters &p)
+    {
+      if (dim != 2 || p.build_up_thickness <= 0)
+        return;
+      // The world placement puts the lowest point of the rounded profile at
+      // the origin and the original surface at the depth of cut. The wedge
+      // lies on the face from the lowest point, where it is thin, to the
+      // face point at the original surface, where it is t thick along the
+      // face normal: its front is the new, more negative rake face.
+      const Tensor<1, dim> rel_lowest = -face_centre;
+      const Point<2>       lowest(rel_lowest * e_axis, rel_lowest * e_face_up);
+      const double   s_top = (p.depth_of_cut - face_centre[1]) / e_face_up[1];
+      const Point<2> top(0, std::max(s_top, meridian.vertices().front()[1]));
+      const Point<2> forward(-p.build_up_thickness, top[1]);
+      std::vector<Point<2>> wedge = {lowest, forward, top};
+      const double area = 0.5 * ((forward - lowest)[0] * (top - lowest)[1] -
+                                 (forward - lowest)[1] * (top - lowest)[0]);
+      if (area < 0)
+        std::swap(wedge[1], wedge[2]);
+      const double perimeter = (forward - lowest).norm() +
+                               (top - forward).norm() + (lowest - top).norm();
+      // The corners are rounded like the cutter's edges, at most to half
+      // the radius of the inscribed circle.
+      const double inscribed = 2 * std::abs(area) / perimeter;
+      build_up_wedge         = std::make_unique<ConvexPolygon>(
+        wedge, std::min(p.edge_radius, 0.5 * inscribed));
     }
 
     template <int dim>
@@ -304,8 +348,15 @@ namespace rockcut
             e_s = radial / r;
           s = r;
         }
-      const SurfaceProjection<2> p2 = meridian.project(Point<2>(a, s));
-      SurfaceProjection<dim>     p;
+      SurfaceProjection<2> p2 = meridian.project(Point<2>(a, s));
+      if (build_up_wedge)
+        {
+          const SurfaceProjection<2> on_wedge =
+            build_up_wedge->project(Point<2>(a, s));
+          if (on_wedge.signed_distance < p2.signed_distance)
+            p2 = on_wedge;
+        }
+      SurfaceProjection<dim> p;
       p.signed_distance = p2.signed_distance;
       p.normal          = p2.normal[0] * e_axis + p2.normal[1] * e_s;
       p.closest_point =

@@ -133,6 +133,10 @@ namespace rockcut
               ") must be below the sample height 'Rock sample/Height' (" +
               format_quantity(sample.height, Quantity::length) +
               "); reduce the depth or make the sample taller");
+    require(cutter.build_up_thickness == 0 || dimension == 2,
+            "Cutter/Build-up thickness",
+            "a build-up is modelled in 2D only; set 'Dimension = 2' or "
+            "'Build-up thickness = 0'");
     require(!erosion.enabled || material.damage.enabled ||
               erosion.erosion_strain > 0,
             "Erosion/Enable erosion",

@@ -12,24 +12,77 @@ namespace rockcut
   {
     namespace
     {
-      /** Whether the two halves of @p window have similar mean forces. */
+      /** Mean forces over a stretch of the cutter path. */
+      struct PathMeans
+      {
+        double cutting = 0, normal = 0, lateral = 0;
+      };
+
+      /**
+       * The means over the cut distance of the forces of window[first] to
+       * window[last]: on each step's stretch the force goes from where the
+       * previous step left it (after its removals) to the equilibrium the
+       * step reached, so the stretch contributes the mean of the two times
+       * its length. With fewer than two steps, or no distance covered, the
+       * plain mean of the steps.
+       */
+      PathMeans
+      path_means(const std::vector<const StepRecord *> &window,
+                 const unsigned int                     first,
+                 const unsigned int                     last)
+      {
+        PathMeans    m;
+        const double length =
+          window[last]->cut_distance - window[first]->cut_distance;
+        if (last > first && length > 0)
+          {
+            for (unsigned int i = first + 1; i <= last; ++i)
+              {
+                const double dx =
+                  (window[i]->cut_distance - window[i - 1]->cut_distance) /
+                  length;
+                m.cutting += 0.5 * dx *
+                             (window[i - 1]->cutting_force_relaxed +
+                              window[i]->cutting_force);
+                m.normal += 0.5 * dx *
+                            (window[i - 1]->normal_force_relaxed +
+                             window[i]->normal_force);
+                m.lateral += 0.5 * dx *
+                             (window[i - 1]->lateral_force_relaxed +
+                              window[i]->lateral_force);
+              }
+            return m;
+          }
+        const double n = last - first + 1;
+        for (unsigned int i = first; i <= last; ++i)
+          {
+            m.cutting += window[i]->cutting_force / n;
+            m.normal += window[i]->normal_force / n;
+            m.lateral += window[i]->lateral_force / n;
+          }
+        return m;
+      }
+
+      /**
+       * Whether the two halves (by cut distance) of @p window have similar
+       * mean forces.
+       */
       bool
       halves_agree(const std::vector<const StepRecord *> &window)
       {
-        const unsigned int half  = window.size() / 2;
-        double             fc[2] = {0, 0}, fn[2] = {0, 0};
-        for (unsigned int i = 0; i < window.size(); ++i)
-          {
-            const unsigned int part = i < half ? 0 : 1;
-            const double       n    = part == 0 ? half : window.size() - half;
-            fc[part] += window[i]->cutting_force / n;
-            fn[part] += window[i]->normal_force / n;
-          }
-        const auto close = [](const double a, const double b) {
+        const double middle =
+          0.5 * (window.front()->cut_distance + window.back()->cut_distance);
+        unsigned int half = 1;
+        while (half + 1 < window.size() && window[half]->cut_distance < middle)
+          ++half;
+        const PathMeans first  = path_means(window, 0, half);
+        const PathMeans second = path_means(window, half, window.size() - 1);
+        const auto      close  = [](const double a, const double b) {
           return std::abs(a - b) <=
                  0.1 * std::max(0.5 * std::abs(a + b), 1e-300);
         };
-        return close(fc[0], fc[1]) && close(fn[0], fn[1]);
+        return close(first.cutting, second.cutting) &&
+               close(first.normal, second.normal);
       }
 
       /** The steps of the window. */
@@ -80,15 +133,16 @@ namespace rockcut
         return window;
       const std::vector<const StepRecord *> selected =
         select_window(steps, cut_length, start_fraction, window.steady);
-      window.start   = selected.front()->cut_distance;
-      window.end     = selected.back()->cut_distance;
-      window.n_steps = selected.size();
+      window.start          = selected.front()->cut_distance;
+      window.end            = selected.back()->cut_distance;
+      window.n_steps        = selected.size();
+      const PathMeans means = path_means(selected, 0, selected.size() - 1);
+      window.cutting_force  = means.cutting;
+      window.normal_force   = means.normal;
+      window.lateral_force  = means.lateral;
       double fc_fn = 0, fn_fn = 0;
       for (const StepRecord *s : selected)
         {
-          window.cutting_force += s->cutting_force / selected.size();
-          window.normal_force += s->normal_force / selected.size();
-          window.lateral_force += s->lateral_force / selected.size();
           fc_fn += s->cutting_force * s->normal_force;
           fn_fn += s->normal_force * s->normal_force;
         }
@@ -101,10 +155,7 @@ namespace rockcut
       window.aggressiveness_slope = fn_fn > 0 ? fc_fn / fn_fn : 0;
       window.force_angle_deg =
         std::atan2(window.normal_force, window.cutting_force) * 180 / M_PI;
-      for (unsigned int i = 1; i < selected.size(); ++i)
-        window.cutting_work +=
-          0.5 * (selected[i]->cutting_force + selected[i - 1]->cutting_force) *
-          (selected[i]->cut_distance - selected[i - 1]->cut_distance);
+      window.cutting_work = window.cutting_force * (window.end - window.start);
       window.removed_volume =
         selected.back()->eroded_volume - selected.front()->eroded_volume;
       window.mse         = window.removed_volume > 0 ?
@@ -119,9 +170,10 @@ namespace rockcut
     ForcesFile::ForcesFile(const std::string &filename)
       : out(filename)
     {
-      out << "step,time,cutter_x_m,cut_distance_m,depth_m,Fc_N,Fn_N,Fl_N,"
-             "newton_iterations,linear_iterations,active_set_size,stick_nodes,"
-             "plastic_points,max_penetration_m,eroded_volume_m3\n";
+      out
+        << "step,time,cutter_x_m,cut_distance_m,depth_m,Fc_N,Fn_N,Fl_N,"
+           "Fc_relaxed_N,Fn_relaxed_N,newton_iterations,linear_iterations,active_set_size,stick_nodes,"
+           "plastic_points,max_penetration_m,eroded_volume_m3\n";
       out.flush();
     }
 
@@ -131,6 +183,7 @@ namespace rockcut
       out << r.step << ',' << std::setprecision(10) << r.time << ','
           << r.cutter_x << ',' << r.cut_distance << ',' << r.depth << ','
           << r.cutting_force << ',' << r.normal_force << ',' << r.lateral_force
+          << ',' << r.cutting_force_relaxed << ',' << r.normal_force_relaxed
           << ',' << r.newton_iterations << ',' << r.linear_iterations << ','
           << r.active_set_size << ',' << r.stick_nodes << ','
           << r.plastic_points << ',' << r.max_penetration << ','

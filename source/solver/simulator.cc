@@ -340,6 +340,29 @@ namespace rockcut
       }
 
       /**
+       * The forces of @p record after the step's removals: recomputed from
+       * the relaxed equilibrium if @p removed, else those of the step.
+       */
+      template <int dim>
+      void
+      set_relaxed_forces(CycleContext<dim>       &c,
+                         const RunParameters     &p,
+                         const bool               removed,
+                         postprocess::StepRecord &record)
+      {
+        record.cutting_force_relaxed = record.cutting_force;
+        record.normal_force_relaxed  = record.normal_force;
+        record.lateral_force_relaxed = record.lateral_force;
+        if (!removed)
+          return;
+        const postprocess::StepRecord relaxed =
+          make_record(c, p, record.step, record.time, NewtonReport());
+        record.cutting_force_relaxed = relaxed.cutting_force;
+        record.normal_force_relaxed  = relaxed.normal_force;
+        record.lateral_force_relaxed = relaxed.lateral_force;
+      }
+
+      /**
        * On a load step that failed at the smallest increment: if the
        * contact has friction and the step has not yet tried it, switch to
        * the other friction linearisation (consistent rows or fixed-point
@@ -553,8 +576,13 @@ namespace rockcut
                 make_record(c, parameters, result.steps.size() + 1, t, newton);
               NewtonReport step_report = newton;
               c.contact.start_step(Tensor<1, dim>());
+              const double eroded_before = c.erosion.eroded_volume();
               erode_and_relax(c, parameters, pcout, step_report);
               c.contact.start_step(Tensor<1, dim>());
+              set_relaxed_forces(c,
+                                 parameters,
+                                 c.erosion.eroded_volume() != eroded_before,
+                                 record);
               record.newton_iterations = step_report.iterations;
               record.linear_iterations = step_report.linear_iterations;
               record.eroded_volume     = c.erosion.eroded_volume() *

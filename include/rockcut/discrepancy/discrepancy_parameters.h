@@ -36,6 +36,12 @@ namespace rockcut
       double reference_rate = 1e-5;
       /** Whether runs are cached in the output directory. */
       bool cache = true;
+      /** Function and parameter tolerance of each fit. */
+      double fit_tolerance = 1e-10;
+      /** Staggered FE cuts per cutting test. */
+      unsigned int cutting_realisations = 4;
+      /** Start of a cutting test's force window, fraction of the cut. */
+      double cutting_window_start = 0.3;
 
       /** Declare the entries. */
       static void
@@ -66,6 +72,12 @@ namespace rockcut
       double volumetric_noise = 0;
       /** Seed of the noise. */
       unsigned int seed = 1;
+      /** Factor on the cut steps of a cutting test (finer than a fit's). */
+      unsigned int cutting_steps_factor = 1;
+      /** Staggered cuts per cutting test. */
+      unsigned int cutting_realisations = 8;
+      /** Noise of a window-mean force: absolute (N) + relative. */
+      double force_noise = 10, relative_force_noise = 0.04;
 
       /** Declare the entries. */
       static void

@@ -4,6 +4,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <rockcut/calibration/material_fit.h>
+#include <rockcut/discrepancy/cutting_model.h>
 #include <rockcut/discrepancy/effect.h>
 #include <rockcut/discrepancy/observations.h>
 
@@ -28,6 +29,20 @@ namespace rockcut
       std::string cache_directory;
       /** A text that identifies the base model in cache keys. */
       std::string base_key;
+      /**
+       * Finite-difference step of the base parameters, as a fraction of
+       * their start values (larger with cutting tests, whose window forces
+       * are rough on small scales).
+       */
+      double base_step_fraction = 1e-4;
+      /**
+       * The cut of the cutting tests (the prm's sample, mesh, cutter,
+       * contact, erosion, solver and loading subsections); needed only if
+       * there are cutting tests.
+       */
+      std::shared_ptr<const RunParameters> cutting_setup;
+      /** How cutting tests are run. */
+      CuttingModelOptions cutting;
     };
 
     /**
@@ -35,9 +50,10 @@ namespace rockcut
      * parameters (calibration::MaterialFit names) and the effects of the
      * library, predicting every observation by running each triaxial test
      * at a material point of the rock law (the driver the calibration
-     * uses). The runs of one predict() call are spread round-robin over
-     * the ranks of the communicator and cached on disk, keyed by a hash of
-     * the base model, the parameter vector and the test.
+     * uses) and each cutting test as FE cuts (run_cutting_test). The runs of
+     * one predict() call are spread round-robin over the ranks of the
+     * communicator and cached on disk, keyed by a hash of the base model, the
+     * parameter vector and the test.
      */
     class RockModel : public ParametricModel
     {
@@ -92,6 +108,18 @@ namespace rockcut
       }
 
     private:
+      /** Predictions of the observations of a triaxial test. */
+      std::vector<double>
+      run_triaxial(const ModelConfiguration &c,
+                   const double              rate_factor,
+                   const unsigned int        t) const;
+
+      /** Predictions of the observations of a cutting test. */
+      std::vector<double>
+      run_cutting(const ModelConfiguration &c,
+                  const double              rate_factor,
+                  const unsigned int        t) const;
+
       /** Predictions of the observations of test @p t (cached). */
       std::vector<double>
       run_test(const std::vector<double> &values, const unsigned int t) const;

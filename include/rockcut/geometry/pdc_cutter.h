@@ -8,6 +8,7 @@
 #include <rockcut/geometry/obstacle.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace rockcut
@@ -43,6 +44,13 @@ namespace rockcut
       double lateral_position = 0;
       /** Radius to which the cutter's edges are rounded (edge hone). */
       double edge_radius = 0.02e-3;
+      /**
+       * Thickness t of crushed rock built up on the face (2D): a wedge
+       * that moves with the cutter, on the face from the lowest point (thin)
+       * to the face point at the original surface (t thick along the face
+       * normal); 0: none.
+       */
+      double build_up_thickness = 0;
 
       /** Declare the entries of subsection "Cutter". */
       static void
@@ -105,6 +113,15 @@ namespace rockcut
      * (a, r) with r the distance from the axis. The axis points from the
      * face backwards and upwards, tilted by the back-rake from the cut
      * direction; the face looks forward and down.
+     *
+     * In 2D the cutter may carry a build-up: crushed rock compacted on the
+     * face ahead of the cutting edge, as the DEM shows and element erosion
+     * removes (see doc/discrepancy.md). It is a rigid wedge moving with the
+     * cutter (the triangle of the lowest point, the face point at the
+     * original surface and the point t in front of it along the face
+     * normal), and the obstacle is
+     * the union of the cutter and the wedge: the signed distance is the
+     * smaller of the two, so the rock meets whichever is nearer.
      */
     template <int dim>
     class PDCCutter : public Obstacle<dim>
@@ -159,6 +176,16 @@ namespace rockcut
       }
 
       /**
+       * The wedge of built-up crushed rock in the profile plane (a, s), or
+       * nullptr without build-up.
+       */
+      const ConvexPolygon *
+      build_up() const
+      {
+        return build_up_wedge.get();
+      }
+
+      /**
        * Half the width of the groove the cutter cuts at its depth of cut:
        * the largest lateral extent of the cutter below the original surface
        * (3D); 0 in 2D.
@@ -171,15 +198,20 @@ namespace rockcut
       Point<dim>
       profile_to_world(const Point<2> &as) const;
 
-      ConvexPolygon  meridian;
-      Tensor<1, dim> e_cut;
-      Tensor<1, dim> e_axis;
-      Tensor<1, dim> e_face_up;
-      Point<dim>     face_centre;
-      double         radius;
-      double         thickness;
-      double         chamfer_axial;
-      double         chamfer_radial;
+      /** The wedge of crushed rock for 'Build-up thickness' > 0. */
+      void
+      set_up_build_up(const CutterParameters &parameters);
+
+      ConvexPolygon                  meridian;
+      std::unique_ptr<ConvexPolygon> build_up_wedge;
+      Tensor<1, dim>                 e_cut;
+      Tensor<1, dim>                 e_axis;
+      Tensor<1, dim>                 e_face_up;
+      Point<dim>                     face_centre;
+      double                         radius;
+      double                         thickness;
+      double                         chamfer_axial;
+      double                         chamfer_radial;
     };
   } // namespace geometry
 } // namespace rockcut

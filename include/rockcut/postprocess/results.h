@@ -31,7 +31,15 @@ namespace rockcut
       /** Normal force (vertical, pressing down), N. */
       double normal_force = 0;
       /** Lateral force (3D), N. */
-      double       lateral_force     = 0;
+      double lateral_force = 0;
+      /**
+       * The cutting, normal and lateral forces after the cells that failed
+       * in the step were removed and the rock relaxed (the forces above
+       * when nothing was removed), N: where the next step's load path
+       * starts.
+       */
+      double cutting_force_relaxed = 0, normal_force_relaxed = 0,
+             lateral_force_relaxed   = 0;
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
       unsigned int active_set_size   = 0;
