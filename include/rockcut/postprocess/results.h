@@ -105,9 +105,11 @@ namespace rockcut
      * @p start_fraction >= 0 the window holds the cut steps whose cut
      * distance is at least that fraction of the cut length; with a negative
      * value it starts at the earliest cut step from which the mean Fc and
-     * Fn of the first and second halves of the remaining steps agree within
-     * 10 % (at least 4 steps), and otherwise is the second half of the cut,
-     * flagged as not steady. Without a cut phase it is the last step.
+     * Fn of the first and second halves (by cut distance) of the remaining
+     * steps agree within 10 % (at least 4 steps), and otherwise is the
+     * second half of the cut, flagged as not steady. Without a cut phase it
+     * is the last step. The means are over the cut distance, each step's
+     * stretch from the previous step's relaxed forces to its own.
      * @p nominal_area (m^2) is the cut area for the nominal MSE.
      */
     SteadyWindow
