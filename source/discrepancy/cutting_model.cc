@@ -14,15 +14,12 @@ namespace rockcut
       realisation_parameters(const RunParameters       &setup,
                              const TestSpecification   &test,
                              const ModelConfiguration  &c,
-                             const double               rate_factor,
                              const CuttingModelOptions &options,
                              const unsigned int         k)
       {
         RunParameters p   = setup;
         p.simulation_type = SimulationType::cutting;
         p.material        = c.material;
-        for (auto &point : p.material.hardening.table)
-          point.second *= rate_factor;
         p.contact.friction_coefficient += c.interface_friction;
         p.cutter.build_up_thickness += c.build_up_thickness;
         if (std::isfinite(test.back_rake))
@@ -49,33 +46,20 @@ namespace rockcut
     run_cutting_test(const RunParameters       &setup,
                      const TestSpecification   &test,
                      const ModelConfiguration  &c,
-                     const double               rate_factor,
                      const CuttingModelOptions &options)
     {
-      std::vector<double> fc, fn;
+      CuttingPrediction prediction;
       for (unsigned int k = 0; k < options.realisations; ++k)
         {
-          const RunParameters p =
-            realisation_parameters(setup, test, c, rate_factor, options, k);
-          const solver::RunResult r =
-            solver::run_simulation(p, MPI_COMM_SELF, false);
-          fc.push_back(r.window.cutting_force);
-          fn.push_back(r.window.normal_force);
+          const solver::RunResult r = solver::run_simulation(
+            realisation_parameters(setup, test, c, options, k),
+            MPI_COMM_SELF,
+            false);
+          prediction.cutting_force +=
+            r.window.cutting_force / options.realisations;
+          prediction.normal_force +=
+            r.window.normal_force / options.realisations;
         }
-      const auto mean_and_scatter = [](const std::vector<double> &v) {
-        double mean = 0, square = 0;
-        for (const double x : v)
-          mean += x / v.size();
-        for (const double x : v)
-          square += (x - mean) * (x - mean);
-        return std::make_pair(
-          mean, v.size() > 1 ? std::sqrt(square / (v.size() - 1)) : 0.0);
-      };
-      CuttingPrediction prediction;
-      std::tie(prediction.cutting_force, prediction.cutting_scatter) =
-        mean_and_scatter(fc);
-      std::tie(prediction.normal_force, prediction.normal_scatter) =
-        mean_and_scatter(fn);
       return prediction;
     }
   } // namespace discrepancy

@@ -3,6 +3,7 @@
 #include <rockcut/discrepancy/rock_model.h>
 #include <rockcut/postprocess/output_directory.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -33,23 +34,25 @@ namespace rockcut
       {
         std::vector<ObservationInfo> grid;
         for (const auto &t : tests)
-          for (const std::string channel :
-               {"deviatoric_stress", "volumetric_strain"})
-            {
-              if (t.kind == TestKind::cutting)
-                break;
-              if (channel == "volumetric_strain" && p.volumetric_noise <= 0)
-                continue;
-              for (unsigned int j = 1; j <= p.points_per_curve; ++j)
-                {
-                  ObservationInfo o;
-                  o.test_id = t.id;
-                  o.channel = channel;
-                  o.x       = p.max_axial_strain * j / p.points_per_curve;
-                  o.block   = "pre-peak";
-                  grid.push_back(o);
-                }
-            }
+          {
+            if (t.kind != TestKind::triaxial)
+              continue;
+            for (const std::string channel :
+                 {"deviatoric_stress", "volumetric_strain"})
+              {
+                if (channel == "volumetric_strain" && p.volumetric_noise <= 0)
+                  continue;
+                for (unsigned int j = 1; j <= p.points_per_curve; ++j)
+                  {
+                    ObservationInfo o;
+                    o.test_id = t.id;
+                    o.channel = channel;
+                    o.x       = p.max_axial_strain * j / p.points_per_curve;
+                    o.block   = "pre-peak";
+                    grid.push_back(o);
+                  }
+              }
+          }
         for (const auto &t : tests)
           if (t.kind == TestKind::cutting)
             for (const std::string channel : {"cutting_force", "normal_force"})
@@ -79,13 +82,14 @@ namespace rockcut
         options.reference_rate        = p.reference_rate;
         options.cutting.realisations  = p.cutting_realisations;
         options.cutting.window_start  = p.cutting_window_start;
-        for (const auto &t : tests)
-          if (t.kind == TestKind::cutting)
-            {
-              options.cutting_setup =
-                std::make_shared<const RunParameters>(parameters);
-              options.base_step_fraction = 0.02;
-            }
+        if (std::any_of(tests.begin(), tests.end(), [](const auto &t) {
+              return t.kind == TestKind::cutting;
+            }))
+          {
+            options.cutting_setup =
+              std::make_shared<const RunParameters>(parameters);
+            options.base_step_fraction = 0.02;
+          }
         return options;
       }
 

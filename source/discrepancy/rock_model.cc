@@ -140,13 +140,10 @@ namespace rockcut
 
     std::vector<double>
     RockModel::run_triaxial(const ModelConfiguration &configuration,
-                            const double              rate_factor,
                             const unsigned int        t) const
     {
-      material::MaterialParameters material = configuration.material;
-      for (auto &point : material.hardening.table)
-        point.second *= rate_factor;
-      double max_strain = 0;
+      const material::MaterialParameters &material   = configuration.material;
+      double                              max_strain = 0;
       for (const unsigned int i : by_test[t])
         max_strain = std::max(max_strain, observed[i].x);
       const auto curve =
@@ -167,13 +164,11 @@ namespace rockcut
 
     std::vector<double>
     RockModel::run_cutting(const ModelConfiguration &configuration,
-                           const double              rate_factor,
                            const unsigned int        t) const
     {
       const CuttingPrediction cut = run_cutting_test(*options.cutting_setup,
                                                      tests[t],
                                                      configuration,
-                                                     rate_factor,
                                                      options.cutting);
       std::vector<double>     prediction;
       for (const unsigned int i : by_test[t])
@@ -237,13 +232,16 @@ namespace rockcut
             }
         }
 
-      const ModelConfiguration c = configuration(values);
-      const double             factor =
+      // The rate effect scales the strength at the test's rate.
+      ModelConfiguration c = configuration(values);
+      const double       factor =
         1 + c.rate_sensitivity * std::log(test.strain_rate / c.reference_rate);
       if (!(factor > 0))
         throw std::runtime_error("the rate factor is not positive");
-      prediction = test.kind == TestKind::cutting ? run_cutting(c, factor, t) :
-                                                    run_triaxial(c, factor, t);
+      for (auto &point : c.material.hardening.table)
+        point.second *= factor;
+      prediction =
+        test.kind == TestKind::cutting ? run_cutting(c, t) : run_triaxial(c, t);
       ++local_runs;
       if (!file.empty())
         {

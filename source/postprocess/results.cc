@@ -170,10 +170,10 @@ namespace rockcut
     ForcesFile::ForcesFile(const std::string &filename)
       : out(filename)
     {
-      out
-        << "step,time,cutter_x_m,cut_distance_m,depth_m,Fc_N,Fn_N,Fl_N,"
-           "Fc_relaxed_N,Fn_relaxed_N,newton_iterations,linear_iterations,active_set_size,stick_nodes,"
-           "plastic_points,max_penetration_m,eroded_volume_m3\n";
+      out << "step,time,cutter_x_m,cut_distance_m,depth_m,Fc_N,Fn_N,Fl_N,"
+             "Fc_relaxed_N,Fn_relaxed_N,newton_iterations,linear_iterations,"
+             "active_set_size,stick_nodes,plastic_points,max_penetration_m,"
+             "eroded_volume_m3\n";
       out.flush();
     }
 

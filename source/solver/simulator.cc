@@ -285,6 +285,36 @@ namespace rockcut
         return area * doc / (3 * n);
       }
 
+      /** Cutting, normal and lateral force on the obstacle, N. */
+      struct ObstacleForces
+      {
+        double cutting = 0, normal = 0, lateral = 0;
+      };
+
+      /**
+       * The forces on the obstacle at the current equilibrium (all ranks;
+       * in 2D times the sample width).
+       */
+      template <int dim>
+      ObstacleForces
+      obstacle_forces(const CycleContext<dim> &c, const RunParameters &p)
+      {
+        Tensor<1, dim> force = contact::owned_contact_force(
+          c.contact.nodes, c.contact.points, c.contact.active_set, c.residual);
+        for (unsigned int d = 0; d < dim; ++d)
+          force[d] = Utilities::MPI::sum(force[d], c.model.comm);
+        const double   width = dim == 2 ? p.sample.width : 1.0;
+        Tensor<1, dim> lateral;
+        if (dim == 3)
+          {
+            lateral[0]       = -c.path.direction()[dim - 1];
+            lateral[dim - 1] = c.path.direction()[0];
+          }
+        return {width * (force * c.path.direction()),
+                -width * force[1],
+                width * (force * lateral)};
+      }
+
       /** The record of a converged step. */
       template <int dim>
       postprocess::StepRecord
@@ -294,18 +324,8 @@ namespace rockcut
                   const double         t,
                   const NewtonReport  &newton)
       {
-        const MPI_Comm comm  = c.model.comm;
-        Tensor<1, dim> force = contact::owned_contact_force(
-          c.contact.nodes, c.contact.points, c.contact.active_set, c.residual);
-        for (unsigned int d = 0; d < dim; ++d)
-          force[d] = Utilities::MPI::sum(force[d], comm);
-        const double   width = dim == 2 ? p.sample.width : 1.0;
-        Tensor<1, dim> lateral;
-        if (dim == 3)
-          {
-            lateral[0]       = -c.path.direction()[dim - 1];
-            lateral[dim - 1] = c.path.direction()[0];
-          }
+        const MPI_Comm       comm   = c.model.comm;
+        const ObstacleForces forces = obstacle_forces(c, p);
         const auto range = c.contact.active_set.pressure_range(c.contact.nodes,
                                                                c.contact.points,
                                                                c.residual);
@@ -322,9 +342,9 @@ namespace rockcut
         r.cutter_x          = c.path.translation(t)[0];
         r.cut_distance      = c.path.cut_distance(t);
         r.depth             = -c.path.translation(t)[1];
-        r.cutting_force     = width * (force * c.path.direction());
-        r.normal_force      = -width * force[1];
-        r.lateral_force     = width * (force * lateral);
+        r.cutting_force     = forces.cutting;
+        r.normal_force      = forces.normal;
+        r.lateral_force     = forces.lateral;
         r.newton_iterations = newton.iterations;
         r.linear_iterations = newton.linear_iterations;
         r.active_set_size   = Utilities::MPI::sum(
@@ -345,7 +365,7 @@ namespace rockcut
        */
       template <int dim>
       void
-      set_relaxed_forces(CycleContext<dim>       &c,
+      set_relaxed_forces(const CycleContext<dim> &c,
                          const RunParameters     &p,
                          const bool               removed,
                          postprocess::StepRecord &record)
@@ -355,11 +375,10 @@ namespace rockcut
         record.lateral_force_relaxed = record.lateral_force;
         if (!removed)
           return;
-        const postprocess::StepRecord relaxed =
-          make_record(c, p, record.step, record.time, NewtonReport());
-        record.cutting_force_relaxed = relaxed.cutting_force;
-        record.normal_force_relaxed  = relaxed.normal_force;
-        record.lateral_force_relaxed = relaxed.lateral_force;
+        const ObstacleForces relaxed = obstacle_forces(c, p);
+        record.cutting_force_relaxed = relaxed.cutting;
+        record.normal_force_relaxed  = relaxed.normal;
+        record.lateral_force_relaxed = relaxed.lateral;
       }
 
       /**

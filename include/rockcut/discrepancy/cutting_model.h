@@ -39,8 +39,6 @@ namespace rockcut
     {
       /** Mean cutting and normal force over the realisations. */
       double cutting_force = 0, normal_force = 0;
-      /** Standard deviation of the realisations' forces. */
-      double cutting_scatter = 0, normal_scatter = 0;
     };
 
     /**
@@ -48,8 +46,8 @@ namespace rockcut
      * of @p setup (its sample, mesh, cutter, contact, erosion, solver and
      * loading subsections) with the test's back-rake, chamfer, depth of
      * cut and confining pressure where tests.csv gives them, the rock law
-     * of @p c with its strength scaled by the rate factor @p rate_factor,
-     * the friction coefficient of @p setup plus c.interface_friction and
+     * of @p c (as it stands: the caller applies the rate effect), the
+     * friction coefficient of @p setup plus c.interface_friction and
      * the build-up of c.build_up_thickness on the cutter face. Each cut
      * runs on MPI_COMM_SELF and writes nothing. Throws if a cut does not
      * converge.
@@ -58,7 +56,6 @@ namespace rockcut
     run_cutting_test(const RunParameters       &setup,
                      const TestSpecification   &test,
                      const ModelConfiguration  &c,
-                     const double               rate_factor,
                      const CuttingModelOptions &options);
   } // namespace discrepancy
 } // namespace rockcut

@@ -108,17 +108,16 @@ namespace rockcut
       }
 
     private:
-      /** Predictions of the observations of a triaxial test. */
+      /**
+       * Predictions of the observations of triaxial test @p t under @p c
+       * (its strength already scaled to the test's rate).
+       */
       std::vector<double>
-      run_triaxial(const ModelConfiguration &c,
-                   const double              rate_factor,
-                   const unsigned int        t) const;
+      run_triaxial(const ModelConfiguration &c, const unsigned int t) const;
 
-      /** Predictions of the observations of a cutting test. */
+      /** The same for cutting test @p t. */
       std::vector<double>
-      run_cutting(const ModelConfiguration &c,
-                  const double              rate_factor,
-                  const unsigned int        t) const;
+      run_cutting(const ModelConfiguration &c, const unsigned int t) const;
 
       /** Predictions of the observations of test @p t (cached). */
       std::vector<double>
