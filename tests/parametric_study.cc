@@ -45,8 +45,15 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
-  std::ofstream("concurrent.prm") << study_prm(1, "concurrent");
-  std::ofstream("sequential.prm") << study_prm(0, "sequential");
+  // One rank writes the files, the others wait: with every rank writing,
+  // a rank could read a file another had just truncated (and then run with
+  // the default output directory).
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      std::ofstream("concurrent.prm") << study_prm(1, "concurrent");
+      std::ofstream("sequential.prm") << study_prm(0, "sequential");
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
   const auto concurrent =
     study::run_parametric_study(read_run_parameters("concurrent.prm"),
                                 MPI_COMM_WORLD);
