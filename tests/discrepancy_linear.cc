@@ -153,6 +153,19 @@ main(int argc, char **argv)
                   3);
   log.check("final misfit within the noise band", result.consistent_with_noise);
 
+  // 'Refit starts = best' fits from the start of least misfit only: on a
+  // linear model (one minimum) it names the same effect and reaches the
+  // same fit as fitting from every start.
+  WorkflowOptions screened     = options;
+  screened.screen_refit_starts = true;
+  const WorkflowResult best    = run_workflow(model, screened);
+  log.check("best start only: the curvature is named, alone",
+            best.named_effects == std::vector<std::string>{"curvature"});
+  log.check_below(
+    "best start only: the same curvature as from every start",
+    std::abs(best.final_fit.values[2] - result.final_fit.values[2]) / error,
+    1e-3);
+
   // Negative control: nothing hidden, nothing named.
   const WorkflowResult null = run_workflow(LinearModel(0, 11), options);
   log.check("nothing hidden: no effect named", null.named_effects.empty());

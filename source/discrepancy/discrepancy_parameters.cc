@@ -97,6 +97,17 @@ namespace rockcut
                     "small scales: use about 1e-4 with them, so that a fit "
                     "stops once it no longer gains. Dimensionless.");
       declare_entry(prm,
+                    "Refit starts",
+                    "all",
+                    Patterns::Selection("all|best"),
+                    "A refit with a newly named effect starts from the "
+                    "current fit with the new parameters at their step, at "
+                    "10 % and at 30 % of their upper bound. 'all' fits from "
+                    "each start and keeps the best fit; 'best' computes the "
+                    "misfit at the three starts (one batch of runs) and "
+                    "fits from the lowest only, about three times cheaper "
+                    "with cutting tests. No unit.");
+      declare_entry(prm,
                     "Cutting realisations",
                     "4",
                     Patterns::Integer(1, 100),
@@ -149,6 +160,7 @@ namespace rockcut
       reference_rate       = prm.get_double("Reference strain rate");
       cache                = prm.get_bool("Cache runs");
       fit_tolerance        = prm.get_double("Fit tolerance");
+      screen_refit_starts  = prm.get("Refit starts") == "best";
       cutting_realisations = prm.get_integer("Cutting realisations");
       cutting_window_start = prm.get_double("Cutting window start");
       prm.leave_subsection();

@@ -221,10 +221,11 @@ namespace rockcut
                             options,
                             comm);
       WorkflowOptions workflow;
-      workflow.significance       = p.significance;
-      workflow.max_rounds         = p.max_rounds;
-      workflow.fit_tolerance      = p.fit_tolerance;
-      const WorkflowResult result = run_workflow(model, workflow);
+      workflow.significance        = p.significance;
+      workflow.max_rounds          = p.max_rounds;
+      workflow.fit_tolerance       = p.fit_tolerance;
+      workflow.screen_refit_starts = p.screen_refit_starts;
+      const WorkflowResult result  = run_workflow(model, workflow);
       const double         seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();

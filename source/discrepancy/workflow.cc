@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -176,10 +177,53 @@ namespace rockcut
           model, start, reduced, options.max_iterations, options.fit_tolerance);
       }
       /**
-       * Refit with the parameters @p added of a new effect, started from
-       * the current fit with the new parameters at their step, at 10 % and
-       * at 30 % of their upper bound (a damage cap or a hardening modulus
-       * can leave a local minimum near zero); the best fit is kept.
+       * The starts of a refit with the parameters @p added of a new
+       * effect: the current fit with the new parameters at their step, at
+       * 10 % and at 30 % of their upper bound (a damage cap or a hardening
+       * modulus can leave a local minimum near zero), without repeats.
+       * With @p screen only the start of least misfit is returned (all
+       * starts are predicted in one batch).
+       */
+      std::vector<std::vector<double>>
+      refit_starts(const ParametricModel           &model,
+                   const FitResult                 &current,
+                   const std::vector<unsigned int> &added,
+                   const bool                       screen)
+      {
+        std::vector<std::vector<double>> starts;
+        for (const double fraction : {0.0, 0.1, 0.3})
+          {
+            std::vector<double> start = current.values;
+            for (const unsigned int i : added)
+              {
+                const ModelParameter &p = model.parameters()[i];
+                start[i]                = std::max(p.step, fraction * p.upper);
+              }
+            if (std::find(starts.begin(), starts.end(), start) == starts.end())
+              starts.push_back(start);
+          }
+        if (!screen || starts.size() == 1)
+          return starts;
+        const auto   predictions = model.predict(starts);
+        unsigned int best        = 0;
+        double       best_chi2   = std::numeric_limits<double>::infinity();
+        for (unsigned int s = 0; s < starts.size(); ++s)
+          {
+            double chi2 = 0;
+            for (const double r : weighted_residual(model, predictions[s]))
+              chi2 += r * r;
+            if (std::isfinite(chi2) && chi2 < best_chi2)
+              {
+                best      = s;
+                best_chi2 = chi2;
+              }
+          }
+        return {starts[best]};
+      }
+
+      /**
+       * Refit with the parameters @p added of a new effect from the starts
+       * of refit_starts(); the best fit is kept.
        */
       FitResult
       refit_with(const ParametricModel           &model,
@@ -190,14 +234,9 @@ namespace rockcut
       {
         FitResult best;
         bool      first = true;
-        for (const double fraction : {0.0, 0.1, 0.3})
+        for (const auto &start :
+             refit_starts(model, current, added, options.screen_refit_starts))
           {
-            std::vector<double> start = current.values;
-            for (const unsigned int i : added)
-              {
-                const ModelParameter &p = model.parameters()[i];
-                start[i]                = std::max(p.step, fraction * p.upper);
-              }
             FitResult trial = fit(model,
                                   start,
                                   extended,
@@ -261,7 +300,7 @@ namespace rockcut
           in_model.insert(best.effect);
           result.named_effects.push_back(best.effect);
           // Backward pass: drop earlier effects the new one made redundant.
-          for (const std::string earlier :
+          for (const std::string &earlier :
                std::vector<std::string>(result.named_effects.begin(),
                                         result.named_effects.end() - 1))
             {

@@ -38,6 +38,8 @@ namespace rockcut
       bool cache = true;
       /** Function and parameter tolerance of each fit. */
       double fit_tolerance = 1e-10;
+      /** Whether a refit fits from its best start only ('best'). */
+      bool screen_refit_starts = false;
       /** Staggered FE cuts per cutting test. */
       unsigned int cutting_realisations = 4;
       /** Start of a cutting test's force window, fraction of the cut. */

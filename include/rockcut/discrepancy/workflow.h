@@ -30,6 +30,14 @@ namespace rockcut
       unsigned int max_iterations = 100;
       /** Ceres' function and parameter tolerance of each fit. */
       double fit_tolerance = 1e-10;
+      /**
+       * How a refit with a new effect uses its starts (the new parameters
+       * at their step, at 10 % and at 30 % of their upper bound): false
+       * fits from each and keeps the best fit; true evaluates the misfit
+       * at each start (one batch of runs) and fits from the best start
+       * only, about three times cheaper when runs are expensive.
+       */
+      bool screen_refit_starts = false;
     };
 
     /** The score test of one candidate in one round. */
