@@ -209,9 +209,8 @@ namespace rockcut
         double       best_chi2   = std::numeric_limits<double>::infinity();
         for (unsigned int s = 0; s < starts.size(); ++s)
           {
-            double chi2 = 0;
-            for (const double r : weighted_residual(model, predictions[s]))
-              chi2 += r * r;
+            const double chi2 =
+              sum_of_squares(weighted_residual(model, predictions[s]));
             if (std::isfinite(chi2) && chi2 < best_chi2)
               {
                 best      = s;
