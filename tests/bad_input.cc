@@ -123,6 +123,15 @@ main(int argc, char **argv)
              "-5\n end\nend",
              {"Fracture energy", "allowed"});
   check_case(log,
+             "negative regularisation length",
+             "subsection Material\n subsection Damage\n  set Regularisation "
+             "length = -0.1 mm\n end\nend",
+             {"Regularisation length", "positive length"});
+  check_case(log,
+             "mesh line below the sample",
+             "subsection Rock sample\n set Mesh line depth = 5 mm\nend",
+             {"Rock sample/Mesh line depth", "height"});
+  check_case(log,
              "negative friction coefficient",
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});

@@ -5,7 +5,9 @@
 // (L_e times the whole work), both within 2 % for element lengths that
 // differ by a factor of 8, linear and exponential softening. Also checks
 // that damage starts at the midpoint stress between yield and ultimate, and
-// that D reaches D_max and stays capped.
+// that D reaches D_max and stays capped. With a fixed 'Regularisation
+// length' L the energy per unit volume after initiation is G_f/L whatever
+// the element length.
 #include <rockcut/material/rock_material.h>
 #include <rockcut/material/triaxial_driver.h>
 
@@ -42,13 +44,18 @@ namespace
   void
   check_compression(rockcut_tests::Log             &log,
                     const material::DamageEvolution evolution,
-                    const double                    element_length)
+                    const double                    element_length,
+                    const double                    regularisation_length = 0)
   {
-    const auto   law = material::make_rock_law(make_parameters(evolution, 0));
+    auto parameters                         = make_parameters(evolution, 0);
+    parameters.damage.regularisation_length = regularisation_length;
+    const auto   law = material::make_rock_law(parameters);
     const double g_f = 100;
+    const double length =
+      regularisation_length > 0 ? regularisation_length : element_length;
     const double u_end =
       (evolution == material::DamageEvolution::linear ? 2.2 : 9.0) * g_f / 80e6;
-    const double strain_end = 0.0025 + u_end / element_length;
+    const double strain_end = 0.0025 + u_end / length;
     const auto   path =
       material::TriaxialDriver(law, element_length).run(0, strain_end, 40000);
     double energy = 0, initiation_stress = -1, final_damage = 0;
@@ -68,6 +75,15 @@ namespace
                     "linear" :
                     "exponential") +
       ", L_e " + rockcut_tests::rounded(element_length * 1e3) + " mm";
+    if (regularisation_length > 0)
+      {
+        log.check_relative(tag + ", L " + rockcut_tests::rounded(length * 1e3) +
+                             " mm: int sigma d eps_p after initiation = G_f/L",
+                           energy,
+                           g_f / length,
+                           0.02);
+        return;
+      }
     log.check_relative(tag + ": damage starts at the midpoint stress 80 MPa",
                        initiation_stress,
                        80e6,
@@ -127,6 +143,11 @@ main(int argc, char **argv)
                                material::DamageEvolution::exponential})
     for (const double element_length : {0.05e-3, 0.1e-3, 0.4e-3})
       check_compression(log, evolution, element_length);
+  for (const double element_length : {0.05e-3, 0.4e-3})
+    check_compression(log,
+                      material::DamageEvolution::linear,
+                      element_length,
+                      0.2e-3);
   for (const double element_length : {0.05e-3, 0.1e-3, 0.4e-3})
     check_tension(log, element_length);
   return log.exit_code();

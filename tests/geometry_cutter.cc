@@ -2,9 +2,16 @@
 // hand-computed points, in 2D (cross-section) and 3D (solid of revolution),
 // for a cutter with D = 16 mm, d = 3 mm, a 0.4 mm x 45 deg chamfer and a
 // 20 deg back-rake; plus the sphere and flat punch, ray gaps, and the 2D
-// cutter's build-up wedge of crushed rock.
+// cutter's build-up wedge of crushed rock. Also the block sample's 'Mesh
+// line depth': a row boundary at the given depth, rows of about the coarse
+// cell size.
+#include <deal.II/grid/tria.h>
+
 #include <rockcut/geometry/obstacle.h>
 #include <rockcut/geometry/pdc_cutter.h>
+#include <rockcut/geometry/rock_sample.h>
+
+#include <set>
 
 #include "rockcut_tests.h"
 
@@ -289,6 +296,34 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  /**
+   * A 4 x 2.2 mm block with 0.5 mm cells and a mesh line 0.77 mm deep: the
+   * rows are 3 of 0.477 mm below the line and 2 of 0.385 mm above it.
+   */
+  void
+  check_mesh_line_depth(rockcut_tests::Log &log)
+  {
+    geometry::RockSampleParameters p;
+    p.length           = 4 * mm;
+    p.height           = 2.2 * mm;
+    p.coarse_cell_size = 0.5 * mm;
+    p.mesh_line_depth  = 0.77 * mm;
+    Triangulation<2> triangulation;
+    geometry::make_coarse_sample(triangulation, p);
+    std::set<long> rows;
+    for (const auto &vertex : triangulation.get_vertices())
+      rows.insert(std::lround(-vertex[1] / (1e-3 * mm)));
+    const std::set<long> expected = {0, 385, 770, 1247, 1723, 2200};
+    log.check("mesh line depth: row boundaries at 0, 0.385, 0.77, 1.247, "
+              "1.723 and 2.2 mm below the surface",
+              rows == expected);
+    log.check("mesh line depth: 8 columns of 0.5 mm",
+              triangulation.n_active_cells() == 8 * 5);
+  }
+} // namespace
+
 int
 main(int argc, char **argv)
 {
@@ -301,5 +336,6 @@ main(int argc, char **argv)
   check_rounded_cutter<3>(log);
   check_simple_obstacles(log);
   check_build_up(log);
+  check_mesh_line_depth(log);
   return log.exit_code();
 }

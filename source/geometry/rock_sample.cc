@@ -82,6 +82,17 @@ namespace rockcut
                     QuantityPattern(Quantity::length, 0, 10, true),
                     "Target edge length of the coarse block cells before "
                     "refinement. Unit: length.");
+      declare_entry(
+        prm,
+        "Mesh line depth",
+        "0",
+        QuantityPattern(Quantity::length, 0, 10),
+        "Depth below the surface at which the block mesh has a coarse line "
+        "of cells (0: uniform rows of about 'Coarse cell size'). Set it to "
+        "the depth of cut to put the groove's floor on a mesh line at every "
+        "refinement level: eroded cells then end at the floor instead of "
+        "overcutting it by up to a cell. The rows above and below it are "
+        "spaced as evenly as 'Coarse cell size' allows. Unit: length.");
       declare_entry(prm,
                     "Mesh source",
                     "block",
@@ -122,6 +133,7 @@ namespace rockcut
       height           = length_of("Height");
       width            = length_of("Width");
       coarse_cell_size = length_of("Coarse cell size");
+      mesh_line_depth  = length_of("Mesh line depth");
       source           = prm.get("Mesh source") == "block" ? MeshSource::block :
                                                              MeshSource::gmsh;
       mesh_file        = prm.get("Mesh file");
@@ -129,6 +141,12 @@ namespace rockcut
                                                         Partitioner::metis;
       prm.leave_subsection();
 
+      require(mesh_line_depth < height,
+              "Rock sample/Mesh line depth",
+              "the mesh line must lie inside the sample: give a depth below "
+              "the height " +
+                units::format_quantity(height, Quantity::length) +
+                " (0 for none)");
       if (source == MeshSource::gmsh)
         {
           require(!mesh_file.empty(),
@@ -211,6 +229,31 @@ namespace rockcut
       prm.leave_subsection();
     }
 
+    namespace
+    {
+      /** Even steps of about @p size that fill @p extent. */
+      std::vector<double>
+      even_steps(const double extent, const double size)
+      {
+        const unsigned int n =
+          std::max(1u, static_cast<unsigned int>(std::round(extent / size)));
+        return std::vector<double>(n, extent / n);
+      }
+
+      /**
+       * Rows from the base (y = -h) up to the surface of about @p size each,
+       * with a row boundary at the height @p line above the base.
+       */
+      std::vector<double>
+      rows_with_line(const double height, const double line, const double size)
+      {
+        std::vector<double> rows = even_steps(line, size);
+        for (const double step : even_steps(height - line, size))
+          rows.push_back(step);
+        return rows;
+      }
+    } // namespace
+
     template <int dim>
     void
     make_coarse_sample(Triangulation<dim>         &triangulation,
@@ -243,12 +286,16 @@ namespace rockcut
           lower[2] = -p.width / 2;
           upper[2] = p.width / 2;
         }
+      std::vector<std::vector<double>> step_sizes(dim);
       for (unsigned int d = 0; d < dim; ++d)
-        repetitions[d] = std::max(1u,
-                                  static_cast<unsigned int>(std::round(
-                                    extent[d] / p.coarse_cell_size)));
+        if (d == 1 && p.mesh_line_depth > 0)
+          step_sizes[d] = rows_with_line(p.height,
+                                         p.height - p.mesh_line_depth,
+                                         p.coarse_cell_size);
+        else
+          step_sizes[d] = even_steps(extent[d], p.coarse_cell_size);
       GridGenerator::subdivided_hyper_rectangle(
-        triangulation, repetitions, lower, upper, true);
+        triangulation, step_sizes, lower, upper, true);
     }
 
     namespace

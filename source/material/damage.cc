@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace rockcut
 {
@@ -58,6 +60,19 @@ namespace rockcut
           "Energy G_f dissipated by the ductile damage per unit crack area; "
           "with the element length L_e it regularises the softening. Unit: "
           "J/m^2 = N/m (also N/mm, kJ/m^2; a bare number is J/m^2).");
+        declare_entry(
+          prm,
+          "Regularisation length",
+          "element",
+          Patterns::Anything(),
+          "Length L of the plastic displacement u = L (eps_p - eps_i) of the "
+          "ductile damage. 'element': the element's characteristic length "
+          "L_e (crack band, as ABAQUS' ductile damage: G_f per unit crack "
+          "area whatever the element size). A length: a fixed material "
+          "length, so that the failure strain and the energy G_f/L per unit "
+          "volume do not depend on the mesh (what an eroding cut needs, "
+          "where every cell in the cutter's path fails; see doc/erosion.md). "
+          "Unit: length (m, mm, in; a bare number is m).");
         declare_entry(prm,
                       "Maximum damage",
                       "0.99",
@@ -72,6 +87,30 @@ namespace rockcut
                       "Viscous regularisation time eta of the damage, as "
                       "ABAQUS offers: dD_v/dt = (D - D_v)/eta. 0: none. "
                       "Unit: s (no suffix).");
+      }
+
+      /**
+       * The value of "Regularisation length": 0 for 'element', else a
+       * positive length in m.
+       */
+      double
+      parse_regularisation_length(const std::string &value)
+      {
+        if (value == "element")
+          return 0;
+        double length = -1;
+        try
+          {
+            length = units::parse_quantity(value, units::Quantity::length);
+          }
+        catch (const std::invalid_argument &)
+          {}
+        require(length > 0,
+                "Material/Damage/Regularisation length",
+                "'" + value +
+                  "' is neither 'element' nor a positive length (e.g. "
+                  "'0.15 mm')");
+        return length;
       }
     } // namespace
 
@@ -116,7 +155,9 @@ namespace rockcut
       fracture_energy = units::parse_quantity(prm.get("Fracture energy"),
                                               units::Quantity::fracture_energy);
       max_damage      = prm.get_double("Maximum damage");
-      viscosity       = prm.get_double("Viscosity");
+      regularisation_length =
+        parse_regularisation_length(prm.get("Regularisation length"));
+      viscosity = prm.get_double("Viscosity");
       prm.enter_subsection("Tension cut-off");
       tensile_strength = units::parse_quantity(prm.get("Tensile strength"),
                                                units::Quantity::pressure);
@@ -196,7 +237,10 @@ namespace rockcut
                                 const double initiation,
                                 const double element_length) const
     {
-      const double u = element_length * (eq_plastic_strain - initiation);
+      const double length = parameters.regularisation_length > 0 ?
+                              parameters.regularisation_length :
+                              element_length;
+      const double u      = length * (eq_plastic_strain - initiation);
       if (u <= 0)
         return 0;
       // The softening starts from the strength at the initiation strain

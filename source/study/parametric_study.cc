@@ -8,7 +8,9 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace rockcut
 {
@@ -24,10 +26,26 @@ namespace rockcut
         return s.str();
       }
 
-      /** The parameters of one case: the base cut with its geometry. */
+      /** The directory name of placement @p k of case @p index. */
+      std::string
+      run_name(const unsigned int index,
+               const unsigned int k,
+               const unsigned int n_placements)
+      {
+        return n_placements == 1 ? case_name(index) :
+                                   case_name(index) + "_p" + std::to_string(k);
+      }
+
+      /**
+       * The parameters of one run: the base cut with the case's geometry,
+       * and for placement @p k of @p n_placements > 1 a coarse mesh line k/N
+       * of a groove cell below the depth of cut.
+       */
       RunParameters
       case_parameters(const RunParameters &base,
                       const StudyCase     &c,
+                      const unsigned int   k,
+                      const unsigned int   n_placements,
                       const std::string   &directory)
       {
         RunParameters p          = base;
@@ -37,6 +55,16 @@ namespace rockcut
         p.output.directory       = directory;
         p.output.keep_previous   = false;
         p.output.screen          = false;
+        if (n_placements > 1)
+          {
+            const double groove_cell =
+              p.sample.coarse_cell_size /
+              std::pow(2.0,
+                       p.refinement.global_refinements +
+                         p.refinement.groove_levels);
+            p.sample.mesh_line_depth =
+              p.cutter.depth_of_cut + groove_cell * k / n_placements;
+          }
         return p;
       }
 
@@ -117,6 +145,77 @@ namespace rockcut
         return r;
       }
 
+      /** Mean of @p values and the standard error of that mean. */
+      std::pair<double, double>
+      mean_and_error(const std::vector<double> &values)
+      {
+        const double n    = values.size();
+        double       mean = 0, squares = 0;
+        for (const double v : values)
+          mean += v / n;
+        for (const double v : values)
+          squares += (v - mean) * (v - mean);
+        return {mean, n > 1 ? std::sqrt(squares / (n - 1) / n) : 0.0};
+      }
+
+      /**
+       * A case's result from those of its placements: the means of the MSE,
+       * nominal MSE, Fc and Fn over the placements that converged and passed
+       * their self-checks (an MSE only where it is finite: a short cut may
+       * remove nothing in its window), the standard errors of the MSE, Fc
+       * and Fn, the aggressiveness and force angle of the mean forces, the
+       * summed wall time, and the first failure as the status.
+       */
+      CaseResult
+      combine_placements(const StudyCase               &c,
+                         const std::vector<CaseResult> &runs)
+      {
+        CaseResult r;
+        r.configuration = c;
+        r.n_placements  = runs.size();
+        std::vector<double> mse, mse_nominal, fc, fn;
+        for (const auto &run : runs)
+          {
+            r.wall_time += run.wall_time;
+            if (run.status != "ok")
+              {
+                if (r.status == "ok")
+                  r.status = run.status;
+                continue;
+              }
+            if (std::isfinite(run.mse))
+              mse.push_back(run.mse);
+            if (std::isfinite(run.mse_nominal))
+              mse_nominal.push_back(run.mse_nominal);
+            fc.push_back(run.cutting_force);
+            fn.push_back(run.normal_force);
+          }
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        r.mse = r.mse_error = r.mse_nominal = nan;
+        if (!mse.empty())
+          std::tie(r.mse, r.mse_error) = mean_and_error(mse);
+        if (!mse_nominal.empty())
+          r.mse_nominal = mean_and_error(mse_nominal).first;
+        if (fc.empty())
+          return r;
+        std::tie(r.cutting_force, r.cutting_force_error) = mean_and_error(fc);
+        std::tie(r.normal_force, r.normal_force_error)   = mean_and_error(fn);
+        r.aggressiveness = r.cutting_force / r.normal_force;
+        r.force_angle_deg =
+          std::atan2(r.normal_force, r.cutting_force) * 180 / M_PI;
+        return r;
+      }
+
+      /** One result's columns from mse_MPa to wall_time_s and status. */
+      void
+      write_metrics(std::ostream &out, const CaseResult &r)
+      {
+        out << r.mse / 1e6 << ',' << r.mse_nominal / 1e6 << ','
+            << r.cutting_force << ',' << r.normal_force << ','
+            << r.aggressiveness << ',' << r.force_angle_deg << ','
+            << r.wall_time << ',' << r.status;
+      }
+
       void
       write_study_csv(const std::string             &filename,
                       const std::vector<CaseResult> &results)
@@ -124,17 +223,39 @@ namespace rockcut
         std::ofstream out(filename);
         out << "case,chamfer_size_m,back_rake_deg,mse_MPa,mse_nominal_MPa,"
                "cutting_force_N,normal_force_N,aggressiveness,"
-               "force_angle_deg,wall_time_s,status\n"
+               "force_angle_deg,wall_time_s,status,placements,"
+               "mse_error_MPa,cutting_force_error_N,normal_force_error_N\n"
             << std::setprecision(9);
         for (unsigned int i = 0; i < results.size(); ++i)
           {
             const auto &r = results[i];
             out << case_name(i) << ',' << r.configuration.chamfer_size << ','
-                << r.configuration.back_rake_angle * 180 / M_PI << ','
-                << r.mse / 1e6 << ',' << r.mse_nominal / 1e6 << ','
-                << r.cutting_force << ',' << r.normal_force << ','
-                << r.aggressiveness << ',' << r.force_angle_deg << ','
-                << r.wall_time << ',' << r.status << '\n';
+                << r.configuration.back_rake_angle * 180 / M_PI << ',';
+            write_metrics(out, r);
+            out << ',' << r.n_placements << ',' << r.mse_error / 1e6 << ','
+                << r.cutting_force_error << ',' << r.normal_force_error << '\n';
+          }
+      }
+
+      /** Every placement's result, with the depth of its mesh line. */
+      void
+      write_placements_csv(const std::string             &filename,
+                           const std::vector<CaseResult> &runs,
+                           const std::vector<double>     &line_depths,
+                           const unsigned int             n_placements)
+      {
+        std::ofstream out(filename);
+        out << "run,case,placement,mesh_line_depth_m,mse_MPa,mse_nominal_MPa,"
+               "cutting_force_N,normal_force_N,aggressiveness,"
+               "force_angle_deg,wall_time_s,status\n"
+            << std::setprecision(9);
+        for (unsigned int j = 0; j < runs.size(); ++j)
+          {
+            out << run_name(j / n_placements, j % n_placements, n_placements)
+                << ',' << case_name(j / n_placements) << ',' << j % n_placements
+                << ',' << line_depths[j] << ',';
+            write_metrics(out, runs[j]);
+            out << '\n';
           }
       }
 
@@ -142,24 +263,36 @@ namespace rockcut
       print_table(const RunParameters           &parameters,
                   const std::vector<CaseResult> &results)
       {
-        const bool test = parameters.output.test_output;
-        std::cout << "parametric study: " << results.size() << " cases\n"
-                  << "case     chamfer  back-rake      MSE  nominal MSE"
+        const bool         test = parameters.output.test_output;
+        const unsigned int n    = parameters.study.mesh_placements;
+        std::cout << "parametric study: " << results.size() << " cases";
+        if (n > 1)
+          std::cout << ", each the mean of " << n
+                    << " mesh placements (+- its standard error)";
+        std::cout << "\ncase     chamfer  back-rake      MSE  nominal MSE"
                      "       Fc       Fn  Fc/Fn  angle"
                   << (test ? "" : "  wall time") << "  status\n";
         for (unsigned int i = 0; i < results.size(); ++i)
           {
-            const auto &r = results[i];
+            const auto &r     = results[i];
+            const auto  error = [&](const double e) {
+              std::ostringstream s;
+              if (n > 1)
+                s << " +- " << std::setprecision(2) << e;
+              return s.str();
+            };
             std::cout << std::left << std::setw(8) << case_name(i) << std::right
                       << std::setprecision(4) << std::setw(7)
                       << r.configuration.chamfer_size / 0.0254 << " in"
                       << std::setw(7)
                       << r.configuration.back_rake_angle * 180 / M_PI << " deg"
-                      << std::setw(7) << r.mse / 1e6 << " MPa" << std::setw(9)
-                      << r.mse_nominal / 1e6 << " MPa" << std::setw(7)
-                      << r.cutting_force << " N" << std::setw(7)
-                      << r.normal_force << " N" << std::setw(7)
-                      << r.aggressiveness << std::setw(7) << r.force_angle_deg;
+                      << std::setw(7) << r.mse / 1e6 << error(r.mse_error / 1e6)
+                      << " MPa" << std::setw(9) << r.mse_nominal / 1e6 << " MPa"
+                      << std::setw(7) << r.cutting_force
+                      << error(r.cutting_force_error) << " N" << std::setw(7)
+                      << r.normal_force << error(r.normal_force_error) << " N"
+                      << std::setw(7) << r.aggressiveness << std::setw(7)
+                      << r.force_angle_deg;
             if (!test)
               std::cout << std::setw(9) << r.wall_time << " s";
             std::cout << "  " << r.status << "\n";
@@ -185,6 +318,11 @@ namespace rockcut
       const unsigned int per_case = parameters.study.ranks_per_case == 0 ?
                                       n_ranks :
                                       parameters.study.ranks_per_case;
+      require(parameters.study.mesh_placements == 1 ||
+                parameters.sample.source == geometry::MeshSource::block,
+              "Parametric study/Mesh placements",
+              "mesh placements shift the block mesh; with 'Rock sample/Mesh "
+              "source = gmsh' use 1");
       require(n_ranks % per_case == 0,
               "Parametric study/Ranks per case",
               std::to_string(per_case) + " does not divide the " +
@@ -202,23 +340,44 @@ namespace rockcut
       MPI_Comm_split(comm, group, rank, &group_comm);
       const bool group_root = Utilities::MPI::this_mpi_process(group_comm) == 0;
 
-      std::vector<double> values(cases.size() * n_values, 0.0);
-      for (unsigned int i = group; i < cases.size(); i += n_groups)
+      // Run j is placement j % N of case j / N.
+      const unsigned int  n_placements = parameters.study.mesh_placements;
+      const unsigned int  n_runs       = cases.size() * n_placements;
+      std::vector<double> values(n_runs * n_values, 0.0);
+      std::vector<double> line_depths(n_runs);
+      for (unsigned int j = 0; j < n_runs; ++j)
         {
-          const CaseResult r = run_case(
-            case_parameters(parameters, cases[i], directory + case_name(i)),
-            cases[i],
-            group_comm);
+          const unsigned int  i = j / n_placements, k = j % n_placements;
+          const RunParameters p =
+            case_parameters(parameters,
+                            cases[i],
+                            k,
+                            n_placements,
+                            directory + run_name(i, k, n_placements));
+          line_depths[j] = p.sample.mesh_line_depth;
+          if (j % n_groups != group)
+            continue;
+          const CaseResult r = run_case(p, cases[i], group_comm);
           if (group_root)
-            pack(r, &values[i * n_values]);
+            pack(r, &values[j * n_values]);
         }
       MPI_Comm_free(&group_comm);
       MPI_Allreduce(
         MPI_IN_PLACE, values.data(), values.size(), MPI_DOUBLE, MPI_SUM, comm);
 
-      std::vector<CaseResult> results;
+      std::vector<CaseResult> runs, results;
+      for (unsigned int j = 0; j < n_runs; ++j)
+        runs.push_back(unpack(cases[j / n_placements], &values[j * n_values]));
       for (unsigned int i = 0; i < cases.size(); ++i)
-        results.push_back(unpack(cases[i], &values[i * n_values]));
+        results.push_back(combine_placements(
+          cases[i],
+          std::vector<CaseResult>(runs.begin() + i * n_placements,
+                                  runs.begin() + (i + 1) * n_placements)));
+      if (rank == 0 && n_placements > 1)
+        write_placements_csv(directory + "placements.csv",
+                             runs,
+                             line_depths,
+                             n_placements);
       if (rank == 0)
         {
           write_study_csv(directory + "study.csv", results);
@@ -226,7 +385,8 @@ namespace rockcut
           std::vector<postprocess::StudyPoint> points;
           for (unsigned int i = 0; i < cases.size(); ++i)
             if (results[i].status == "ok")
-              points.push_back({case_name(i),
+              // The Fn-Fc figure plots the window samples of placement 0.
+              points.push_back({run_name(i, 0, n_placements),
                                 cases[i].chamfer_size,
                                 cases[i].back_rake_angle * 180 / M_PI,
                                 results[i].mse / 1e6,

@@ -96,6 +96,19 @@ namespace rockcut
                     "of N (MPI sub-communicators) that run cases "
                     "concurrently; must divide the number of ranks. No "
                     "unit.");
+      declare_entry(
+        prm,
+        "Mesh placements",
+        "1",
+        Patterns::Integer(1, 1000),
+        "Cuts per case, each on the block mesh shifted in depth against the "
+        "groove's floor: placement k of N puts a coarse mesh line k/N of a "
+        "groove cell below the depth of cut ('Rock sample/Mesh line depth'). "
+        "An eroding cut's forces depend on where the floor falls in the "
+        "row of cells it cuts (doc/erosion.md, \"Mesh placement\"); a case "
+        "then reports the mean over its placements and the standard error "
+        "of that mean. 1: the base mesh only, no error. Needs 'Rock "
+        "sample/Mesh source = block' when above 1. No unit.");
       prm.leave_subsection();
     }
 
@@ -115,7 +128,8 @@ namespace rockcut
                                     false);
       case_list =
         prm.get("Case list") == "pairs" ? CaseList::pairs : CaseList::product;
-      ranks_per_case = prm.get_integer("Ranks per case");
+      ranks_per_case  = prm.get_integer("Ranks per case");
+      mesh_placements = prm.get_integer("Mesh placements");
       prm.leave_subsection();
       require(case_list == CaseList::product ||
                 chamfer_sizes.size() == back_rake_angles.size(),

@@ -77,6 +77,12 @@ namespace rockcut
       double width = 12e-3;
       /** Target edge length of the coarse block cells. */
       double coarse_cell_size = 1.2e-3;
+      /**
+       * Depth below the surface of a coarse mesh line of the block (0: none,
+       * uniform rows). With the depth of cut here the groove's floor lies on
+       * a mesh line at every refinement level.
+       */
+      double mesh_line_depth = 0;
       /** Block or Gmsh file. */
       MeshSource source = MeshSource::block;
       /** Gmsh file (resolved path). */

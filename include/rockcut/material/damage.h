@@ -52,6 +52,13 @@ namespace rockcut
       DamageEvolution evolution = DamageEvolution::linear;
       /** Fracture energy of the ductile damage, J/m^2. */
       double fracture_energy = 100;
+      /**
+       * Length L in m that turns the ductile damage's plastic strain into
+       * the plastic displacement u = L (eps_p - eps_i); 0 (the default,
+       * entry value 'element') takes the element's characteristic length
+       * (crack band), a positive value a fixed material length.
+       */
+      double regularisation_length = 0;
       /** Cap of the damage variable, in (0, 1]. */
       double max_damage = 0.99;
       /** Viscous regularisation time of D in s (0: none). */

@@ -18,10 +18,20 @@ namespace rockcut
     {
       /** The case. */
       StudyCase configuration;
-      /** Steady-window metrics (see postprocess::SteadyWindow). */
+      /**
+       * Steady-window metrics (see postprocess::SteadyWindow); with several
+       * mesh placements their means.
+       */
       double mse = 0, mse_nominal = 0, cutting_force = 0, normal_force = 0,
              aggressiveness = 0, force_angle_deg = 0;
-      /** Wall time of the case in s. */
+      /**
+       * Standard errors of the means of the MSE, Fc and Fn over the mesh
+       * placements (0 with one placement).
+       */
+      double mse_error = 0, cutting_force_error = 0, normal_force_error = 0;
+      /** Number of mesh placements averaged. */
+      unsigned int n_placements = 1;
+      /** Wall time of the case in s (all its placements). */
       double wall_time = 0;
       /** "ok", "not converged" or "self-check failed". */
       std::string status = "ok";
@@ -30,9 +40,10 @@ namespace rockcut
     /**
      * Run the cases of subsection "Parametric study": each is the cutting
      * run of @p parameters with its chamfer and back-rake, in
-     * <output directory>/case_NN/. With 'Ranks per case' = N > 0 the ranks
-     * of @p comm split into groups of N that run cases concurrently. Rank 0
-     * writes study.csv, window_samples.csv per case and the figures. Every
+     * <output directory>/case_NN/ (case_NN_pK/ for its mesh placements,
+     * whose results go to placements.csv). With 'Ranks per case' = N > 0 the
+     * ranks of @p comm split into groups of N that run cases concurrently. Rank
+     * 0 writes study.csv, window_samples.csv per case and the figures. Every
      * rank returns all results.
      */
     std::vector<CaseResult>

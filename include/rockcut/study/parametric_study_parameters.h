@@ -45,6 +45,11 @@ namespace rockcut
       CaseList case_list = CaseList::product;
       /** Ranks per case (0: all ranks, cases one after another). */
       unsigned int ranks_per_case = 0;
+      /**
+       * Cuts per case on meshes shifted in depth (1: the base mesh only);
+       * the case reports their mean and its standard error.
+       */
+      unsigned int mesh_placements = 1;
 
       /** The cases, in order. */
       std::vector<StudyCase>
