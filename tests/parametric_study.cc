@@ -156,8 +156,11 @@ main(int argc, char **argv)
                               "/window_samples.csv")
                   .good());
     }
-  check_placements(log,
-                   study::run_parametric_study(
-                     read_run_parameters("placements.prm"), MPI_COMM_WORLD));
+  const auto placements =
+    study::run_parametric_study(read_run_parameters("placements.prm"),
+                                MPI_COMM_WORLD);
+  // Rank 0 writes placements.csv after the study's last collective call.
+  MPI_Barrier(MPI_COMM_WORLD);
+  check_placements(log, placements);
   return log.exit_code();
 }

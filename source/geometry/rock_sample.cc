@@ -276,24 +276,32 @@ namespace rockcut
             }
           return;
         }
-      Point<dim>                lower, upper;
-      std::vector<unsigned int> repetitions(dim);
-      const double              extent[3] = {p.length, p.height, p.width};
-      lower[1]                            = -p.height;
-      upper[0]                            = p.length;
+      Point<dim>   lower, upper;
+      const double extent[3] = {p.length, p.height, p.width};
+      lower[1]               = -p.height;
+      upper[0]               = p.length;
       if (dim == 3)
         {
           lower[2] = -p.width / 2;
           upper[2] = p.width / 2;
         }
+      if (p.mesh_line_depth == 0)
+        {
+          // Uniform rows: the vertices exactly as before 'Mesh line depth'
+          // (an eroding cut follows round-off differences of them).
+          std::vector<unsigned int> repetitions(dim);
+          for (unsigned int d = 0; d < dim; ++d)
+            repetitions[d] = even_steps(extent[d], p.coarse_cell_size).size();
+          GridGenerator::subdivided_hyper_rectangle(
+            triangulation, repetitions, lower, upper, true);
+          return;
+        }
       std::vector<std::vector<double>> step_sizes(dim);
       for (unsigned int d = 0; d < dim; ++d)
-        if (d == 1 && p.mesh_line_depth > 0)
-          step_sizes[d] = rows_with_line(p.height,
-                                         p.height - p.mesh_line_depth,
-                                         p.coarse_cell_size);
-        else
-          step_sizes[d] = even_steps(extent[d], p.coarse_cell_size);
+        step_sizes[d] = d == 1 ? rows_with_line(p.height,
+                                                p.height - p.mesh_line_depth,
+                                                p.coarse_cell_size) :
+                                 even_steps(extent[d], p.coarse_cell_size);
       GridGenerator::subdivided_hyper_rectangle(
         triangulation, step_sizes, lower, upper, true);
     }
