@@ -200,7 +200,9 @@ namespace rockcut
           return r;
         std::tie(r.cutting_force, r.cutting_force_error) = mean_and_error(fc);
         std::tie(r.normal_force, r.normal_force_error)   = mean_and_error(fn);
-        r.aggressiveness = r.cutting_force / r.normal_force;
+        // As postprocess::SteadyWindow: 0 where the mean normal force is 0.
+        r.aggressiveness =
+          r.normal_force != 0 ? r.cutting_force / r.normal_force : 0;
         r.force_angle_deg =
           std::atan2(r.normal_force, r.cutting_force) * 180 / M_PI;
         return r;
