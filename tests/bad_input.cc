@@ -132,6 +132,11 @@ main(int argc, char **argv)
              "subsection Rock sample\n set Mesh line depth = 5 mm\nend",
              {"Rock sample/Mesh line depth", "height"});
   check_case(log,
+             "study groove levels not increasing",
+             "subsection Parametric study\n set Groove refinement levels = 3, "
+             "2\nend",
+             {"Parametric study/Groove refinement levels", "increase"});
+  check_case(log,
              "negative friction coefficient",
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});

@@ -12,10 +12,17 @@
 // case two mesh placements: placements.csv holds both, with mesh lines at
 // the depth of cut and half a groove cell below it, and study.csv holds
 // their mean and the standard error of the mean, computed here again from
-// placements.csv.
+// placements.csv. A fourth run gives that case groove levels 1 and 2 with
+// two placements each: the level-1 case gets half the cut steps, the finer
+// one has more dofs, and objectivity.csv holds the change of Fc from one
+// level to the next with its standard error, computed here again from
+// study.csv. relative_change() and objectivity_verdict() are checked on
+// numbers worked out by hand.
 #include <rockcut/parameters/run_parameters.h>
+#include <rockcut/study/objectivity.h>
 #include <rockcut/study/parametric_study.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -28,7 +35,8 @@ namespace
   std::string
   study_prm(const unsigned int ranks_per_case,
             const std::string &directory,
-            const unsigned int placements = 1)
+            const unsigned int placements = 1,
+            const std::string &levels     = "")
   {
     std::ostringstream s;
     s << "include " SOURCE_DIR "/../prm/smoke_2d.prm\n"
@@ -41,6 +49,7 @@ namespace
             " set Chamfer sizes    = 0.016 in\n"
             " set Back rake angles = 30 deg\n")
       << " set Mesh placements  = " << placements << "\n"
+      << " set Groove refinement levels = " << levels << "\n"
       << " set Ranks per case   = " << ranks_per_case << "\nend\n"
       << "subsection Output\n set Output directory = " << directory
       << "\n set Existing directory = overwrite\n"
@@ -58,8 +67,8 @@ namespace
   {
     const auto runs = rockcut_tests::read_csv("placements/placements.csv");
     const bool shape =
-      runs.size() == 3 && runs[1].size() == 12 && runs[2].size() == 12;
-    log.check("placements.csv has 2 placements of 12 columns", shape);
+      runs.size() == 3 && runs[1].size() == 14 && runs[2].size() == 14;
+    log.check("placements.csv has 2 placements of 14 columns", shape);
     if (!shape || results.size() != 1)
       return;
     const double doc = 0.01 * 0.0254, groove_cell = 1.2e-3 / 4;
@@ -82,6 +91,70 @@ namespace
                        1e-6);
     log.check("case reports 2 placements", results[0].n_placements == 2);
   }
+
+  /** Cut steps (load steps after the indentation) in a run's forces.csv. */
+  unsigned int
+  cut_steps_run(const std::string &directory)
+  {
+    unsigned int n = 0;
+    for (const auto &row : rockcut_tests::read_csv(directory + "/forces.csv"))
+      if (row.size() > 1 && row[0] != "step" && std::stod(row[1]) > 1)
+        ++n;
+    return n;
+  }
+
+  /** The two-level study: cut steps, dofs and objectivity.csv. */
+  void
+  check_levels(rockcut_tests::Log                   &log,
+               const std::vector<study::CaseResult> &results)
+  {
+    const auto rows  = rockcut_tests::read_csv("levels/study.csv");
+    const bool shape = results.size() == 2 && rows.size() == 3 &&
+                       rows[1].size() == 17 && rows[2].size() == 17;
+    log.check("levels: study.csv has 2 cases of 17 columns", shape);
+    if (!shape)
+      return;
+    log.check("levels: the cases are at groove levels 1 and 2",
+              rows[1][15] == "1" && rows[2][15] == "2");
+    log.check("levels: level 1 cuts in half the steps of level 2 (1, 2)",
+              cut_steps_run("levels/case_00_p0") == 1 &&
+                cut_steps_run("levels/case_01_p1") == 2);
+    log.check("levels: level 2 has more dofs than level 1",
+              std::stod(rows[2][16]) > std::stod(rows[1][16]));
+    const auto table = rockcut_tests::read_csv("levels/objectivity.csv");
+    const bool one   = table.size() == 2 && table[1].size() == 17;
+    log.check("levels: objectivity.csv holds one level pair", one);
+    if (!one)
+      return;
+    const double a = std::stod(rows[1][5]), ea = std::stod(rows[1][13]);
+    const double b = std::stod(rows[2][5]), eb = std::stod(rows[2][13]);
+    log.check_relative("levels: Fc change = 100 (Fc_2/Fc_1 - 1) %",
+                       1 + std::stod(table[1][12]) / 100,
+                       b / a,
+                       1e-6);
+    const double error =
+      100 * (b / a) * std::sqrt(ea * ea / (a * a) + eb * eb / (b * b));
+    log.check_relative("levels: Fc change error from the case errors",
+                       std::stod(table[1][13]) + 1e-300,
+                       error + 1e-300,
+                       1e-6);
+  }
+
+  /** relative_change() and objectivity_verdict() on worked numbers. */
+  void
+  check_formulas(rockcut_tests::Log &log)
+  {
+    // 100 +- 3 to 110 +- 4: 0.1 +- 1.1 sqrt(0.03^2 + (4/110)^2).
+    const auto change = study::relative_change(100, 3, 110, 4);
+    log.check_relative("relative change 100 -> 110", change.first, 0.1, 1e-12);
+    log.check_relative("its error 0.05185557", change.second, 0.05185557, 1e-6);
+    log.check("5 +- 1 % is objective within 10 %",
+              study::objectivity_verdict(0.05, 0.01, 0.1) == "objective");
+    log.check("-30 +- 5 % is not objective",
+              study::objectivity_verdict(-0.3, 0.05, 0.1) == "not objective");
+    log.check("8 +- 2 % is undecided",
+              study::objectivity_verdict(0.08, 0.02, 0.1) == "undecided");
+  }
 } // namespace
 
 int
@@ -97,6 +170,7 @@ main(int argc, char **argv)
       std::ofstream("concurrent.prm") << study_prm(1, "concurrent");
       std::ofstream("sequential.prm") << study_prm(0, "sequential");
       std::ofstream("placements.prm") << study_prm(1, "placements", 2);
+      std::ofstream("levels.prm") << study_prm(1, "levels", 2, "1, 2");
     }
   MPI_Barrier(MPI_COMM_WORLD);
   const auto concurrent =
@@ -123,10 +197,12 @@ main(int argc, char **argv)
                                                   "placements",
                                                   "mse_error_MPa",
                                                   "cutting_force_error_N",
-                                                  "normal_force_error_N"});
-  log.check("study.csv has 3 cases of 15 columns",
-            rows.size() == 4 && rows[1].size() == 15 && rows[2].size() == 15 &&
-              rows[3].size() == 15);
+                                                  "normal_force_error_N",
+                                                  "groove_levels",
+                                                  "dofs"});
+  log.check("study.csv has 3 cases of 17 columns",
+            rows.size() == 4 && rows[1].size() == 17 && rows[2].size() == 17 &&
+              rows[3].size() == 17);
   const double chamfers[]   = {0, 0.010 * 0.0254, 0.016 * 0.0254};
   const double back_rakes[] = {10, 20, 30};
   for (unsigned int i = 0; i < 3 && rows.size() == 4; ++i)
@@ -162,5 +238,11 @@ main(int argc, char **argv)
   // Rank 0 writes placements.csv after the study's last collective call.
   MPI_Barrier(MPI_COMM_WORLD);
   check_placements(log, placements);
+  const auto levels =
+    study::run_parametric_study(read_run_parameters("levels.prm"),
+                                MPI_COMM_WORLD);
+  MPI_Barrier(MPI_COMM_WORLD);
+  check_levels(log, levels);
+  check_formulas(log);
   return log.exit_code();
 }

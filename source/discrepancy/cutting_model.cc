@@ -1,4 +1,5 @@
 #include <rockcut/discrepancy/cutting_model.h>
+#include <rockcut/geometry/rock_sample.h>
 #include <rockcut/solver/simulator.h>
 
 #include <cmath>
@@ -31,7 +32,7 @@ namespace rockcut
         p.boundary.confining_pressure = test.confinement;
         p.loading.cut_steps *= options.steps_factor;
         const double groove_cell =
-          p.sample.coarse_cell_size / std::pow(2.0, p.refinement.groove_levels);
+          geometry::groove_cell_size(p.sample, p.refinement);
         p.cutter.initial_position -=
           groove_cell * (k + options.phase) / options.realisations;
         p.output.steady_window_start = options.window_start;

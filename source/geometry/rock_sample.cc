@@ -254,6 +254,15 @@ namespace rockcut
       }
     } // namespace
 
+    double
+    groove_cell_size(const RockSampleParameters     &sample,
+                     const MeshRefinementParameters &refinement)
+    {
+      return sample.coarse_cell_size /
+             std::pow(2.0,
+                      refinement.global_refinements + refinement.groove_levels);
+    }
+
     template <int dim>
     void
     make_coarse_sample(Triangulation<dim>         &triangulation,

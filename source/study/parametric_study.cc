@@ -2,6 +2,7 @@
 #include <rockcut/postprocess/output_directory.h>
 #include <rockcut/postprocess/study_figures.h>
 #include <rockcut/solver/simulator.h>
+#include <rockcut/study/objectivity.h>
 #include <rockcut/study/parametric_study.h>
 
 #include <cmath>
@@ -55,13 +56,19 @@ namespace rockcut
         p.output.directory       = directory;
         p.output.keep_previous   = false;
         p.output.screen          = false;
+        if (c.groove_levels != numbers::invalid_unsigned_int)
+          {
+            const int extra =
+              int(c.groove_levels) - int(base.refinement.groove_levels);
+            p.refinement.groove_levels = c.groove_levels;
+            if (base.study.scale_cut_steps)
+              p.loading.cut_steps = std::max<unsigned int>(
+                1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
+          }
         if (n_placements > 1)
           {
             const double groove_cell =
-              p.sample.coarse_cell_size /
-              std::pow(2.0,
-                       p.refinement.global_refinements +
-                         p.refinement.groove_levels);
+              geometry::groove_cell_size(p.sample, p.refinement);
             p.sample.mesh_line_depth =
               p.cutter.depth_of_cut + groove_cell * k / n_placements;
           }
@@ -85,6 +92,7 @@ namespace rockcut
             r.normal_force                 = w.normal_force;
             r.aggressiveness               = w.aggressiveness;
             r.force_angle_deg              = w.force_angle_deg;
+            r.n_dofs                       = result.n_dofs;
             for (const auto &check : result.checks)
               if (!check.passed)
                 r.status = "self-check failed";
@@ -108,7 +116,7 @@ namespace rockcut
       }
 
       /** Numbers of a result, for the reduction over ranks. */
-      constexpr unsigned int n_values = 8;
+      constexpr unsigned int n_values = 9;
 
       void
       pack(const CaseResult &r, double *v)
@@ -123,7 +131,8 @@ namespace rockcut
                                          r.aggressiveness,
                                          r.force_angle_deg,
                                          r.wall_time,
-                                         status};
+                                         status,
+                                         r.n_dofs};
         std::copy(values, values + n_values, v);
       }
 
@@ -142,6 +151,7 @@ namespace rockcut
         r.status          = v[7] == 1 ? "ok" :
                             v[7] == 2 ? "not converged" :
                                         "self-check failed";
+        r.n_dofs          = v[8];
         return r;
       }
 
@@ -177,6 +187,7 @@ namespace rockcut
         for (const auto &run : runs)
           {
             r.wall_time += run.wall_time;
+            r.n_dofs += run.n_dofs / runs.size();
             if (run.status != "ok")
               {
                 if (r.status == "ok")
@@ -226,7 +237,8 @@ namespace rockcut
         out << "case,chamfer_size_m,back_rake_deg,mse_MPa,mse_nominal_MPa,"
                "cutting_force_N,normal_force_N,aggressiveness,"
                "force_angle_deg,wall_time_s,status,placements,"
-               "mse_error_MPa,cutting_force_error_N,normal_force_error_N\n"
+               "mse_error_MPa,cutting_force_error_N,normal_force_error_N,"
+               "groove_levels,dofs\n"
             << std::setprecision(9);
         for (unsigned int i = 0; i < results.size(); ++i)
           {
@@ -235,7 +247,8 @@ namespace rockcut
                 << r.configuration.back_rake_angle * 180 / M_PI << ',';
             write_metrics(out, r);
             out << ',' << r.n_placements << ',' << r.mse_error / 1e6 << ','
-                << r.cutting_force_error << ',' << r.normal_force_error << '\n';
+                << r.cutting_force_error << ',' << r.normal_force_error << ','
+                << r.configuration.groove_levels << ',' << r.n_dofs << '\n';
           }
       }
 
@@ -249,7 +262,7 @@ namespace rockcut
         std::ofstream out(filename);
         out << "run,case,placement,mesh_line_depth_m,mse_MPa,mse_nominal_MPa,"
                "cutting_force_N,normal_force_N,aggressiveness,"
-               "force_angle_deg,wall_time_s,status\n"
+               "force_angle_deg,wall_time_s,status,groove_levels,dofs\n"
             << std::setprecision(9);
         for (unsigned int j = 0; j < runs.size(); ++j)
           {
@@ -257,7 +270,8 @@ namespace rockcut
                 << ',' << case_name(j / n_placements) << ',' << j % n_placements
                 << ',' << line_depths[j] << ',';
             write_metrics(out, runs[j]);
-            out << '\n';
+            out << ',' << runs[j].configuration.groove_levels << ','
+                << runs[j].n_dofs << '\n';
           }
       }
 
@@ -271,7 +285,10 @@ namespace rockcut
         if (n > 1)
           std::cout << ", each the mean of " << n
                     << " mesh placements (+- its standard error)";
-        std::cout << "\ncase     chamfer  back-rake      MSE  nominal MSE"
+        const bool levels = !parameters.study.groove_levels.empty();
+        std::cout << "\ncase     chamfer  back-rake"
+                  << (levels ? "  level" : "")
+                  << "      MSE  nominal MSE"
                      "       Fc       Fn  Fc/Fn  angle"
                   << (test ? "" : "  wall time") << "  status\n";
         for (unsigned int i = 0; i < results.size(); ++i)
@@ -287,8 +304,10 @@ namespace rockcut
                       << std::setprecision(4) << std::setw(7)
                       << r.configuration.chamfer_size / 0.0254 << " in"
                       << std::setw(7)
-                      << r.configuration.back_rake_angle * 180 / M_PI << " deg"
-                      << std::setw(7) << r.mse / 1e6 << error(r.mse_error / 1e6)
+                      << r.configuration.back_rake_angle * 180 / M_PI << " deg";
+            if (levels)
+              std::cout << std::setw(7) << r.configuration.groove_levels;
+            std::cout << std::setw(7) << r.mse / 1e6 << error(r.mse_error / 1e6)
                       << " MPa" << std::setw(9) << r.mse_nominal / 1e6 << " MPa"
                       << std::setw(7) << r.cutting_force
                       << error(r.cutting_force_error) << " N" << std::setw(7)
@@ -309,12 +328,43 @@ namespace rockcut
                       << (all_ok ? "OK" : "FAIL") << "\n";
           }
       }
+      /**
+       * objectivity.csv and the objectivity table of a study over several
+       * groove levels; with test output, whether every geometry was
+       * compared from each level to the next (a case that failed leaves its
+       * pairs out).
+       */
+      void
+      report_objectivity(const RunParameters           &parameters,
+                         const std::vector<CaseResult> &results,
+                         const std::string             &directory)
+      {
+        const double tolerance   = parameters.study.objectivity_tolerance;
+        const auto   comparisons = compare_levels(results, tolerance);
+        write_objectivity_csv(directory + "objectivity.csv", comparisons);
+        print_objectivity(std::cout,
+                          comparisons,
+                          tolerance,
+                          parameters.output.test_output);
+        const std::size_t n_levels = parameters.study.groove_levels.size();
+        if (parameters.output.test_output)
+          std::cout << "check every geometry is compared from each level to "
+                       "the next: "
+                    << (comparisons.size() ==
+                            results.size() / n_levels * (n_levels - 1) ?
+                          "OK" :
+                          "FAIL")
+                    << "\n";
+      }
     } // namespace
 
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm)
     {
-      const std::vector<StudyCase> cases = parameters.study.cases();
+      std::vector<StudyCase> cases = parameters.study.cases();
+      for (StudyCase &c : cases)
+        if (c.groove_levels == numbers::invalid_unsigned_int)
+          c.groove_levels = parameters.refinement.groove_levels;
       const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank     = Utilities::MPI::this_mpi_process(comm);
       const unsigned int per_case = parameters.study.ranks_per_case == 0 ?
@@ -384,6 +434,8 @@ namespace rockcut
         {
           write_study_csv(directory + "study.csv", results);
           print_table(parameters, results);
+          if (parameters.study.groove_levels.size() > 1)
+            report_objectivity(parameters, results, directory);
           std::vector<postprocess::StudyPoint> points;
           for (unsigned int i = 0; i < cases.size(); ++i)
             if (results[i].status == "ok")

@@ -49,14 +49,22 @@ namespace rockcut
     std::vector<StudyCase>
     ParametricStudyParameters::cases() const
     {
-      std::vector<StudyCase> list;
+      std::vector<StudyCase> geometries;
       if (case_list == CaseList::pairs)
         for (unsigned int i = 0; i < chamfer_sizes.size(); ++i)
-          list.push_back({chamfer_sizes[i], back_rake_angles[i]});
+          geometries.push_back({chamfer_sizes[i], back_rake_angles[i]});
       else
         for (const double back_rake : back_rake_angles)
           for (const double chamfer : chamfer_sizes)
-            list.push_back({chamfer, back_rake});
+            geometries.push_back({chamfer, back_rake});
+      if (groove_levels.empty())
+        return geometries;
+      // Each geometry at every level, the levels of a geometry in a row.
+      std::vector<StudyCase> list;
+      for (const StudyCase &geometry : geometries)
+        for (const unsigned int level : groove_levels)
+          list.push_back(
+            {geometry.chamfer_size, geometry.back_rake_angle, level});
       return list;
     }
 
@@ -109,6 +117,39 @@ namespace rockcut
         "then reports the mean over its placements and the standard error "
         "of that mean. 1: the base mesh only, no error. Needs 'Rock "
         "sample/Mesh source = block' when above 1. No unit.");
+      declare_entry(
+        prm,
+        "Groove refinement levels",
+        "",
+        Patterns::List(Patterns::Integer(0, 12), 0, 12, ","),
+        "Groove refinement levels at which every geometry runs, a "
+        "comma-separated list of increasing integers (e.g. '2, 3'); each "
+        "replaces 'Mesh refinement/Groove refinement levels' of the base "
+        "run. With two or more, successive levels of each geometry are "
+        "compared in objectivity.csv (changes of the MSE, Fc and Fn with "
+        "their standard errors from the mesh placements). Empty: the base "
+        "run's level only. No unit.");
+      declare_entry(prm,
+                    "Scale cut steps",
+                    "true",
+                    Patterns::Bool(),
+                    "Whether a case at groove level L gets 'Loading/Cut "
+                    "steps' times 2^(L - B), B the base run's 'Mesh "
+                    "refinement/Groove refinement levels', so that every "
+                    "level cuts the same fraction of a groove cell per step "
+                    "(an eroding cut's forces depend on the step per cell, "
+                    "doc/erosion.md). No unit.");
+      declare_entry(prm,
+                    "Objectivity tolerance",
+                    "10",
+                    Patterns::Double(0, 1000),
+                    "Largest change of the mean MSE between two successive "
+                    "groove levels that counts as mesh-objective, in "
+                    "percent. objectivity.csv calls a pair 'objective' when "
+                    "the change plus twice its standard error is below it, "
+                    "'not objective' when the change minus twice its "
+                    "standard error is above it, and 'undecided' otherwise. "
+                    "Unit: percent.");
       prm.leave_subsection();
     }
 
@@ -130,7 +171,20 @@ namespace rockcut
         prm.get("Case list") == "pairs" ? CaseList::pairs : CaseList::product;
       ranks_per_case  = prm.get_integer("Ranks per case");
       mesh_placements = prm.get_integer("Mesh placements");
+      groove_levels.clear();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Groove refinement levels"),
+                                        ','))
+        groove_levels.push_back(Utilities::string_to_int(item));
+      scale_cut_steps       = prm.get_bool("Scale cut steps");
+      objectivity_tolerance = prm.get_double("Objectivity tolerance") / 100;
       prm.leave_subsection();
+      for (unsigned int i = 1; i < groove_levels.size(); ++i)
+        require(groove_levels[i] > groove_levels[i - 1],
+                "Parametric study/Groove refinement levels",
+                "the levels must increase strictly (e.g. '2, 3'); got " +
+                  std::to_string(groove_levels[i - 1]) + " before " +
+                  std::to_string(groove_levels[i]));
       require(case_list == CaseList::product ||
                 chamfer_sizes.size() == back_rake_angles.size(),
               "Parametric study/Case list",

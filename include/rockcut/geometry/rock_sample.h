@@ -128,6 +128,14 @@ namespace rockcut
       parse(ParameterHandler &prm);
     };
 
+    /**
+     * Target edge length of a cell in the groove band, in m: the coarse cell
+     * size halved once per global and once per groove refinement level.
+     */
+    double
+    groove_cell_size(const RockSampleParameters     &sample,
+                     const MeshRefinementParameters &refinement);
+
     /** An axis-aligned region refined to a number of extra levels. */
     template <int dim>
     struct RefinementZone

@@ -31,6 +31,8 @@ namespace rockcut
       double mse_error = 0, cutting_force_error = 0, normal_force_error = 0;
       /** Number of mesh placements averaged. */
       unsigned int n_placements = 1;
+      /** Degrees of freedom (the mean over the placements). */
+      double n_dofs = 0;
       /** Wall time of the case in s (all its placements). */
       double wall_time = 0;
       /** "ok", "not converged" or "self-check failed". */
@@ -44,7 +46,9 @@ namespace rockcut
      * whose results go to placements.csv). With 'Ranks per case' = N > 0 the
      * ranks of @p comm split into groups of N that run cases concurrently. Rank
      * 0 writes study.csv, window_samples.csv per case and the figures. Every
-     * rank returns all results.
+     * rank returns all results. With 'Groove refinement levels' listing two
+     * or more levels, rank 0 also writes objectivity.csv (see
+     * compare_levels()).
      */
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm);

@@ -2,6 +2,7 @@
 #ifndef rockcut_study_parametric_study_parameters_h
 #define rockcut_study_parametric_study_parameters_h
 
+#include <deal.II/base/numbers.h>
 #include <deal.II/base/parameter_handler.h>
 
 #include <vector>
@@ -28,6 +29,11 @@ namespace rockcut
       double chamfer_size = 0;
       /** Back-rake angle in rad. */
       double back_rake_angle = 0;
+      /**
+       * Groove refinement levels of the case; numbers::invalid_unsigned_int:
+       * those of the base run ('Mesh refinement/Groove refinement levels').
+       */
+      unsigned int groove_levels = numbers::invalid_unsigned_int;
     };
 
     /**
@@ -50,6 +56,21 @@ namespace rockcut
        * the case reports their mean and its standard error.
        */
       unsigned int mesh_placements = 1;
+      /**
+       * Groove refinement levels to run every geometry at (empty: the base
+       * run's only); successive levels are compared for mesh objectivity.
+       */
+      std::vector<unsigned int> groove_levels;
+      /**
+       * Whether a case at groove level L gets the base's cut steps times
+       * 2^(L - base level), the same step per groove cell.
+       */
+      bool scale_cut_steps = true;
+      /**
+       * Largest change of the MSE between successive groove levels that
+       * counts as mesh-objective, as a fraction (0.1: 10 %).
+       */
+      double objectivity_tolerance = 0.1;
 
       /** The cases, in order. */
       std::vector<StudyCase>
