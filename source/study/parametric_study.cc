@@ -184,10 +184,18 @@ namespace rockcut
         r.configuration = c;
         r.n_placements  = runs.size();
         std::vector<double> mse, mse_nominal, fc, fn;
+        unsigned int        n_with_dofs = 0;
+        for (const auto &run : runs)
+          if (run.n_dofs > 0)
+            {
+              r.n_dofs += run.n_dofs;
+              ++n_with_dofs;
+            }
+        // A run that did not converge reports no dofs.
+        r.n_dofs /= std::max(n_with_dofs, 1u);
         for (const auto &run : runs)
           {
             r.wall_time += run.wall_time;
-            r.n_dofs += run.n_dofs / runs.size();
             if (run.status != "ok")
               {
                 if (r.status == "ok")
