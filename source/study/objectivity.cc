@@ -89,10 +89,10 @@ namespace rockcut
         {
           const StudyCase &g = c.coarse.configuration;
           out << g.chamfer_size << ',' << g.back_rake_angle * 180 / M_PI << ','
-              << c.coarse.configuration.groove_levels << ','
-              << c.fine.configuration.groove_levels << ',' << c.coarse.n_dofs
-              << ',' << c.fine.n_dofs << ',' << c.fine.n_placements << ','
-              << c.coarse.mse / 1e6 << ',' << c.fine.mse / 1e6;
+              << g.groove_levels << ',' << c.fine.configuration.groove_levels
+              << ',' << c.coarse.n_dofs << ',' << c.fine.n_dofs << ','
+              << c.fine.n_placements << ',' << c.coarse.mse / 1e6 << ','
+              << c.fine.mse / 1e6;
           out << ',' << 100 * c.mse.first << ',' << 100 * c.mse.second << ','
               << 100 * c.mse_nominal.first;
           for (const auto *change : {&c.cutting_force, &c.normal_force})

@@ -56,15 +56,12 @@ namespace rockcut
         p.output.directory       = directory;
         p.output.keep_previous   = false;
         p.output.screen          = false;
-        if (c.groove_levels != numbers::invalid_unsigned_int)
-          {
-            const int extra =
-              int(c.groove_levels) - int(base.refinement.groove_levels);
-            p.refinement.groove_levels = c.groove_levels;
-            if (base.study.scale_cut_steps)
-              p.loading.cut_steps = std::max<unsigned int>(
-                1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
-          }
+        const int extra =
+          int(c.groove_levels) - int(base.refinement.groove_levels);
+        p.refinement.groove_levels = c.groove_levels;
+        if (base.study.scale_cut_steps)
+          p.loading.cut_steps = std::max<unsigned int>(
+            1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
         if (n_placements > 1)
           {
             const double groove_cell =
@@ -336,6 +333,7 @@ namespace rockcut
                       << (all_ok ? "OK" : "FAIL") << "\n";
           }
       }
+
       /**
        * objectivity.csv and the objectivity table of a study over several
        * groove levels; with test output, whether every geometry was
@@ -369,10 +367,8 @@ namespace rockcut
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm)
     {
-      std::vector<StudyCase> cases = parameters.study.cases();
-      for (StudyCase &c : cases)
-        if (c.groove_levels == numbers::invalid_unsigned_int)
-          c.groove_levels = parameters.refinement.groove_levels;
+      const std::vector<StudyCase> cases =
+        parameters.study.cases(parameters.refinement.groove_levels);
       const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank     = Utilities::MPI::this_mpi_process(comm);
       const unsigned int per_case = parameters.study.ranks_per_case == 0 ?

@@ -47,16 +47,18 @@ namespace rockcut
     } // namespace
 
     std::vector<StudyCase>
-    ParametricStudyParameters::cases() const
+    ParametricStudyParameters::cases(
+      const unsigned int base_groove_levels) const
     {
       std::vector<StudyCase> geometries;
       if (case_list == CaseList::pairs)
         for (unsigned int i = 0; i < chamfer_sizes.size(); ++i)
-          geometries.push_back({chamfer_sizes[i], back_rake_angles[i]});
+          geometries.push_back(
+            {chamfer_sizes[i], back_rake_angles[i], base_groove_levels});
       else
         for (const double back_rake : back_rake_angles)
           for (const double chamfer : chamfer_sizes)
-            geometries.push_back({chamfer, back_rake});
+            geometries.push_back({chamfer, back_rake, base_groove_levels});
       if (groove_levels.empty())
         return geometries;
       // Each geometry at every level, the levels of a geometry in a row.

@@ -29,11 +29,8 @@ namespace rockcut
       double chamfer_size = 0;
       /** Back-rake angle in rad. */
       double back_rake_angle = 0;
-      /**
-       * Groove refinement levels of the case; numbers::invalid_unsigned_int:
-       * those of the base run ('Mesh refinement/Groove refinement levels').
-       */
-      unsigned int groove_levels = numbers::invalid_unsigned_int;
+      /** Groove refinement levels of the case. */
+      unsigned int groove_levels = 0;
     };
 
     /**
@@ -72,9 +69,12 @@ namespace rockcut
        */
       double objectivity_tolerance = 0.1;
 
-      /** The cases, in order. */
+      /**
+       * The cases, in order; without a list of groove levels every case
+       * has the base run's @p base_groove_levels.
+       */
       std::vector<StudyCase>
-      cases() const;
+      cases(const unsigned int base_groove_levels) const;
 
       /** Declare the entries of subsection "Parametric study". */
       static void
