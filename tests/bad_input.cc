@@ -128,6 +128,12 @@ main(int argc, char **argv)
              "length = -0.1 mm\n end\nend",
              {"Regularisation length", "positive length"});
   check_case(log,
+             "tensile regularisation length not a length",
+             "subsection Material\n subsection Damage\n  subsection Tension "
+             "cut-off\n   set Regularisation length = crack\n  end\n "
+             "end\nend",
+             {"Tension cut-off/Regularisation length", "positive length"});
+  check_case(log,
              "mesh line below the sample",
              "subsection Rock sample\n set Mesh line depth = 5 mm\nend",
              {"Rock sample/Mesh line depth", "height"});

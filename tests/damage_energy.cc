@@ -6,8 +6,9 @@
 // differ by a factor of 8, linear and exponential softening. Also checks
 // that damage starts at the midpoint stress between yield and ultimate, and
 // that D reaches D_max and stays capped. With a fixed 'Regularisation
-// length' L the energy per unit volume after initiation is G_f/L whatever
-// the element length.
+// length' L the energy per unit volume after initiation is G_f/L, and with
+// the tension cut-off's own L the tensile work per unit volume G_t/L,
+// whatever the element length.
 #include <rockcut/material/rock_material.h>
 #include <rockcut/material/triaxial_driver.h>
 
@@ -98,19 +99,27 @@ namespace
                        1e-12);
   }
 
-  /** Work per unit area of a uniaxial tension test with the cut-off. */
+  /**
+   * Work per unit area of a uniaxial tension test with the cut-off (crack
+   * band), or per unit volume with a fixed @p regularisation_length.
+   */
   void
-  check_tension(rockcut_tests::Log &log, const double element_length)
+  check_tension(rockcut_tests::Log &log,
+                const double        element_length,
+                const double        regularisation_length = 0)
   {
     // The cone yields in tension long before the crack band has opened;
     // ductile damage initiated at the ultimate strength with a very large
     // G_f keeps it out of this test.
     auto parameters = make_parameters(material::DamageEvolution::linear, 5e6);
-    parameters.damage.initiation_fraction = 1;
-    parameters.damage.fracture_energy     = 1e9;
-    const auto   law                      = material::make_rock_law(parameters);
-    const double g_t                      = 10;
-    const double eps_f                    = 2 * g_t / (5e6 * element_length);
+    parameters.damage.initiation_fraction           = 1;
+    parameters.damage.fracture_energy               = 1e9;
+    parameters.damage.tensile_regularisation_length = regularisation_length;
+    const auto   law = material::make_rock_law(parameters);
+    const double g_t = 10;
+    const double length =
+      regularisation_length > 0 ? regularisation_length : element_length;
+    const double eps_f = 2 * g_t / (5e6 * length);
     const auto   path =
       material::TriaxialDriver(law, element_length).run(0, -1.1 * eps_f, 20000);
     double work = 0, peak = 0;
@@ -123,6 +132,15 @@ namespace
       }
     const std::string tag =
       "tension, L_e " + rockcut_tests::rounded(element_length * 1e3) + " mm";
+    if (regularisation_length > 0)
+      {
+        log.check_relative(tag + ", L " + rockcut_tests::rounded(length * 1e3) +
+                             " mm: int sigma d eps = G_t/L",
+                           work,
+                           g_t / length,
+                           0.02);
+        return;
+      }
     log.check_relative(tag + ": peak stress = f_t", peak, 5e6, 2e-3);
     log.check_relative(tag + ": L_e int sigma d eps = G_t",
                        work * element_length,
@@ -150,5 +168,7 @@ main(int argc, char **argv)
                       0.2e-3);
   for (const double element_length : {0.05e-3, 0.1e-3, 0.4e-3})
     check_tension(log, element_length);
+  for (const double element_length : {0.05e-3, 0.4e-3})
+    check_tension(log, element_length, 0.2e-3);
   return log.exit_code();
 }

@@ -1,7 +1,12 @@
 // The consistent tangent of the Drucker-Prager return mapping against
 // central finite differences of the stress: elastic, on the cone while
 // hardening, on the cone near the apex, at the apex, on the perfectly
-// plastic end of the table, and for non-associated flow.
+// plastic end of the table, and for non-associated flow. Where damage
+// grows, the one-sided difference tangent of the whole update against
+// central differences, and the tangent of a mirrored strain (the lateral
+// shear components flipped) against the mirrored tangent: a symmetric cut
+// keeps its symmetry only if the two agree to rounding.
+#include <rockcut/material/rock_law.h>
 #include <rockcut/material/rock_material.h>
 
 #include "rockcut_tests.h"
@@ -76,6 +81,87 @@ namespace
     log.check_below(label + ": tangent vs finite differences",
                     tangent_error(law, strain, committed, initial),
                     1e-5);
+  }
+
+  /** The mirror image z -> -z of a symmetric tensor. */
+  SymmetricTensor<2, 3>
+  mirrored(const SymmetricTensor<2, 3> &t)
+  {
+    SymmetricTensor<2, 3> m = t;
+    m[0][2]                 = -t[0][2];
+    m[1][2]                 = -t[1][2];
+    return m;
+  }
+
+  /** The mirror image z -> -z of a fourth-order tensor. */
+  SymmetricTensor<4, 3>
+  mirrored(const SymmetricTensor<4, 3> &t)
+  {
+    const double          sign[3] = {1, 1, -1};
+    SymmetricTensor<4, 3> m;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = i; j < 3; ++j)
+        for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int l = k; l < 3; ++l)
+            m[i][j][k][l] =
+              sign[i] * sign[j] * sign[k] * sign[l] * t[i][j][k][l];
+    return m;
+  }
+
+  /**
+   * A point whose damage grows in this increment: its difference tangent
+   * against central differences, and against the tangent of its mirror
+   * image.
+   */
+  void
+  check_damaged_tangent(rockcut_tests::Log          &log,
+                        const SymmetricTensor<2, 3> &strain)
+  {
+    material::MaterialParameters p;
+    p.elasticity.youngs_modulus            = 50e9;
+    p.elasticity.poisson_ratio             = 0.25;
+    p.yield.friction_angle                 = 30 * M_PI / 180;
+    p.yield.dilation_angle                 = 10 * M_PI / 180;
+    p.yield.match                          = material::ConeMatch::outer;
+    p.hardening.table                      = {{0.0, 60e6}, {0.002, 100e6}};
+    p.damage.enabled                       = true;
+    p.damage.fracture_energy               = 100;
+    const material::RockLaw            law = material::make_rock_law(p);
+    const material::MaterialPointState virgin;
+    const SymmetricTensor<2, 3> initial  = -20e6 * unit_symmetric_tensor<3>();
+    const double                length   = 0.15e-3;
+    const auto                  evaluate = [&](const SymmetricTensor<2, 3> &e) {
+      return law.evaluate(e, virgin, initial, 0, length);
+    };
+    const auto response = evaluate(strain);
+    log.check("damaged point: damage grows in the increment",
+              response.state.damage.damage > 0,
+              "(D = " + rockcut_tests::rounded(response.state.damage.damage) +
+                ")");
+    const double h = 1e-10, scale = response.tangent.norm();
+    double       error = 0;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = i; j < 3; ++j)
+        {
+          SymmetricTensor<2, 3> e;
+          e[i][j]                        = 1;
+          const SymmetricTensor<2, 3> fd = (evaluate(strain + h * e).stress -
+                                            evaluate(strain - h * e).stress) /
+                                           (2 * h);
+          error = std::max(error, (fd - response.tangent * e).norm() / scale);
+        }
+    log.check_below("damaged point: tangent vs central differences",
+                    error,
+                    1e-4);
+    const auto mirror = evaluate(mirrored(strain));
+    log.check_below("damaged point: mirrored strain, mirrored stress",
+                    (mirror.stress - mirrored(response.stress)).norm() /
+                      response.stress.norm(),
+                    1e-13);
+    log.check_below("damaged point: mirrored strain, mirrored tangent",
+                    (mirror.tangent - mirrored(response.tangent)).norm() /
+                      scale,
+                    1e-10);
   }
 
   SymmetricTensor<2, 3>
@@ -165,5 +251,6 @@ main(int argc, char **argv)
                   virgin,
                   material::ReturnType::apex);
     }
+  check_damaged_tangent(log, strain_state(-1e-3, 4e-3));
   return log.exit_code();
 }

@@ -94,7 +94,8 @@ namespace rockcut
        * positive length in m.
        */
       double
-      parse_regularisation_length(const std::string &value)
+      parse_regularisation_length(const std::string &value,
+                                  const std::string &entry)
       {
         if (value == "element")
           return 0;
@@ -106,7 +107,7 @@ namespace rockcut
         catch (const std::invalid_argument &)
           {}
         require(length > 0,
-                "Material/Damage/Regularisation length",
+                entry,
                 "'" + value +
                   "' is neither 'element' nor a positive length (e.g. "
                   "'0.15 mm')");
@@ -136,6 +137,19 @@ namespace rockcut
                       units::Quantity::fracture_energy, 0, 1e8, true, false),
                     "Mode-I fracture energy G_t of the tensile damage. "
                     "Unit: J/m^2 = N/m (a bare number is J/m^2).");
+      declare_entry(
+        prm,
+        "Regularisation length",
+        "element",
+        Patterns::Anything(),
+        "Length L of the tensile failure strain eps_f = 2 G_t/(f_t L). "
+        "'element': the element's characteristic length L_e (crack band: "
+        "G_t per unit crack area whatever the element size, right for one "
+        "crack that opens). A length: a fixed material length, so that the "
+        "failure strain and the energy G_t/L per unit volume do not depend "
+        "on the mesh (as the ductile damage's 'Regularisation length', for "
+        "cuts that erode every cell that fails). Unit: length (m, mm, in; a "
+        "bare number is m).");
       prm.leave_subsection();
       prm.leave_subsection();
     }
@@ -156,7 +170,8 @@ namespace rockcut
                                               units::Quantity::fracture_energy);
       max_damage      = prm.get_double("Maximum damage");
       regularisation_length =
-        parse_regularisation_length(prm.get("Regularisation length"));
+        parse_regularisation_length(prm.get("Regularisation length"),
+                                    "Material/Damage/Regularisation length");
       viscosity = prm.get_double("Viscosity");
       prm.enter_subsection("Tension cut-off");
       tensile_strength = units::parse_quantity(prm.get("Tensile strength"),
@@ -164,6 +179,9 @@ namespace rockcut
       tensile_fracture_energy =
         units::parse_quantity(prm.get("Tensile fracture energy"),
                               units::Quantity::fracture_energy);
+      tensile_regularisation_length = parse_regularisation_length(
+        prm.get("Regularisation length"),
+        "Material/Damage/Tension cut-off/Regularisation length");
       prm.leave_subsection();
       prm.leave_subsection();
 
@@ -266,12 +284,15 @@ namespace rockcut
       const double kappa_0 = f_t / youngs_modulus;
       if (kappa <= kappa_0)
         return 0;
-      // Crack band; an element too large for its fracture energy would snap
-      // back, so its failure strain is kept just above kappa_0 (the
-      // dissipation then exceeds G_t: refine the mesh).
-      const double eps_f = std::max(2 * parameters.tensile_fracture_energy /
-                                      (f_t * element_length),
-                                    1.01 * kappa_0);
+      // Crack band (or a fixed length); an element too large for its
+      // fracture energy would snap back, so its failure strain is kept just
+      // above kappa_0 (the dissipation then exceeds G_t: refine the mesh).
+      const double length = parameters.tensile_regularisation_length > 0 ?
+                              parameters.tensile_regularisation_length :
+                              element_length;
+      const double eps_f =
+        std::max(2 * parameters.tensile_fracture_energy / (f_t * length),
+                 1.01 * kappa_0);
       if (kappa >= eps_f || effective_major_stress <= 0)
         return 1;
       const double target = f_t * (eps_f - kappa) / (eps_f - kappa_0);

@@ -69,13 +69,19 @@ namespace rockcut
                              const double                 element_length,
                              const SymmetricTensor<2, 3> &stress) const
     {
-      // Forward differences of the whole update (plastic return and damage)
-      // in each independent strain component.
-      const double          h = 1e-9 + 1e-7 * strain.norm();
+      // One-sided differences of the whole update (plastic return and
+      // damage) in each independent strain component, each taken in the
+      // direction of the component's sign. A mirror image of the point
+      // (which flips the signs of the shear components across the mirror)
+      // then gets the mirror image of this tangent, so Newton keeps a
+      // symmetric problem's iterates symmetric: forward differences
+      // everywhere differ between mirrored points by O(h).
+      const double          h_size = 1e-9 + 1e-7 * strain.norm();
       SymmetricTensor<4, 3> tangent;
       for (unsigned int k = 0; k < 3; ++k)
         for (unsigned int l = k; l < 3; ++l)
           {
+            const double          h = strain[k][l] < 0 ? -h_size : h_size;
             SymmetricTensor<2, 3> perturbed = strain;
             perturbed[k][l] += h;
             const SymmetricTensor<2, 3> perturbed_stress =

@@ -140,8 +140,9 @@ namespace rockcut
         p.sample.source == geometry::MeshSource::block &&
         std::abs(p.cutter.lateral_position) < 1e-15 &&
         std::abs(std::sin(p.cutter.cut_direction)) < 1e-15;
-      // Equilibrium holds to the Newton tolerance (relative to the force
-      // scale), and so does the symmetry of the forces.
+      // The mirror-consistent difference tangent (RockLaw) keeps Newton's
+      // iterates symmetric to rounding; the bound allows the Newton
+      // tolerance (relative to the force scale), to which equilibrium holds.
       const double symmetry_bound = std::max(p.solver.relative_tolerance, 1e-6);
       if (symmetric)
         checks.push_back({"lateral force vanishes by symmetry (|Fl|/|F|)",

@@ -67,6 +67,12 @@ namespace rockcut
       double tensile_strength = 0;
       /** Mode-I fracture energy of the tensile damage, J/m^2. */
       double tensile_fracture_energy = 10;
+      /**
+       * Length L in m of the tensile damage's failure strain 2 G_t/(f_t L);
+       * 0 (entry value 'element') the element's characteristic length
+       * (crack band), a positive value a fixed material length.
+       */
+      double tensile_regularisation_length = 0;
 
       /** Declare the entries of subsection "Damage". */
       static void

@@ -16,11 +16,12 @@ namespace rockcut
      * plastic strain and sigma_eff; the stress is
      *   sigma = (1 - D) sigma_eff.
      * Before damage initiates the tangent is C_ep, exact. Once it has
-     * initiated (or D > 0, e.g. in tension), the tangent is the forward
-     * difference of the whole update (return mapping and damage), so that
-     * Newton keeps converging quadratically while the rock softens and the
-     * tangent does not switch form between iterates; it is then not
-     * symmetric.
+     * initiated (or D > 0, e.g. in tension), the tangent is the one-sided
+     * difference of the whole update (return mapping and damage), each
+     * strain component stepped in the direction of its sign, so that Newton
+     * keeps converging quadratically while the rock softens, the tangent
+     * does not switch form between iterates, and mirrored points get
+     * mirrored tangents; it is then not symmetric.
      */
     class RockLaw
     {
@@ -77,7 +78,7 @@ namespace rockcut
                        const double                 time_increment,
                        const double                 element_length) const;
 
-      /** The tangent of a point whose damage grows: forward differences. */
+      /** The tangent of a point whose damage grows: one-sided differences. */
       SymmetricTensor<4, 3>
       damaged_tangent(const SymmetricTensor<2, 3> &strain,
                       const MaterialPointState    &committed,
