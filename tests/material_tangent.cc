@@ -29,30 +29,29 @@ namespace
     return material::make_plasticity_model(p);
   }
 
-  /** Largest relative difference between tangent * e and the FD stress rate. */
+  /**
+   * Largest relative difference between tangent * e and the central
+   * difference (step @p h) of the stress, for @p evaluate a map from strain
+   * to a MaterialResponse.
+   */
+  template <typename Evaluate>
   double
-  tangent_error(const material::DruckerPragerPlasticity &law,
-                const SymmetricTensor<2, 3>             &strain,
-                const material::MaterialPointState      &committed,
-                const SymmetricTensor<2, 3>             &initial_stress)
+  tangent_error(const Evaluate              &evaluate,
+                const SymmetricTensor<2, 3> &strain,
+                const double                 h)
   {
-    const auto   response = law.evaluate(strain, committed, initial_stress);
-    const double h        = 1e-9;
+    const auto   response = evaluate(strain);
+    const double scale    = response.tangent.norm();
     double       error    = 0;
-    double       scale    = response.tangent.norm();
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = i; j < 3; ++j)
         {
           SymmetricTensor<2, 3> e;
-          e[i][j] = 1;
-          const auto plus =
-            law.evaluate(strain + h * e, committed, initial_stress);
-          const auto minus =
-            law.evaluate(strain - h * e, committed, initial_stress);
-          const SymmetricTensor<2, 3> fd =
-            (plus.stress - minus.stress) / (2 * h);
-          const SymmetricTensor<2, 3> exact = response.tangent * e;
-          error = std::max(error, (fd - exact).norm() / scale);
+          e[i][j]                        = 1;
+          const SymmetricTensor<2, 3> fd = (evaluate(strain + h * e).stress -
+                                            evaluate(strain - h * e).stress) /
+                                           (2 * h);
+          error = std::max(error, (fd - response.tangent * e).norm() / scale);
         }
     return error;
   }
@@ -79,7 +78,12 @@ namespace
               response.return_type == expected_type,
               "(got " + name(response.return_type) + ")");
     log.check_below(label + ": tangent vs finite differences",
-                    tangent_error(law, strain, committed, initial),
+                    tangent_error(
+                      [&](const SymmetricTensor<2, 3> &e) {
+                        return law.evaluate(e, committed, initial);
+                      },
+                      strain,
+                      1e-9),
                     1e-5);
   }
 
@@ -138,20 +142,8 @@ namespace
               response.state.damage.damage > 0,
               "(D = " + rockcut_tests::rounded(response.state.damage.damage) +
                 ")");
-    const double h = 1e-10, scale = response.tangent.norm();
-    double       error = 0;
-    for (unsigned int i = 0; i < 3; ++i)
-      for (unsigned int j = i; j < 3; ++j)
-        {
-          SymmetricTensor<2, 3> e;
-          e[i][j]                        = 1;
-          const SymmetricTensor<2, 3> fd = (evaluate(strain + h * e).stress -
-                                            evaluate(strain - h * e).stress) /
-                                           (2 * h);
-          error = std::max(error, (fd - response.tangent * e).norm() / scale);
-        }
     log.check_below("damaged point: tangent vs central differences",
-                    error,
+                    tangent_error(evaluate, strain, 1e-10),
                     1e-4);
     const auto mirror = evaluate(mirrored(strain));
     log.check_below("damaged point: mirrored strain, mirrored stress",
@@ -160,7 +152,7 @@ namespace
                     1e-13);
     log.check_below("damaged point: mirrored strain, mirrored tangent",
                     (mirror.tangent - mirrored(response.tangent)).norm() /
-                      scale,
+                      response.tangent.norm(),
                     1e-10);
   }
 

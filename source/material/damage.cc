@@ -113,6 +113,19 @@ namespace rockcut
                   "'0.15 mm')");
         return length;
       }
+
+      /**
+       * The length that turns a damage's strain into a displacement: the
+       * fixed @p regularisation_length where it is set (> 0), else the
+       * element's @p element_length (crack band).
+       */
+      double
+      damage_length(const double regularisation_length,
+                    const double element_length)
+      {
+        return regularisation_length > 0 ? regularisation_length :
+                                           element_length;
+      }
     } // namespace
 
     void
@@ -255,10 +268,9 @@ namespace rockcut
                                 const double initiation,
                                 const double element_length) const
     {
-      const double length = parameters.regularisation_length > 0 ?
-                              parameters.regularisation_length :
-                              element_length;
-      const double u      = length * (eq_plastic_strain - initiation);
+      const double u =
+        damage_length(parameters.regularisation_length, element_length) *
+        (eq_plastic_strain - initiation);
       if (u <= 0)
         return 0;
       // The softening starts from the strength at the initiation strain
@@ -287,9 +299,8 @@ namespace rockcut
       // Crack band (or a fixed length); an element too large for its
       // fracture energy would snap back, so its failure strain is kept just
       // above kappa_0 (the dissipation then exceeds G_t: refine the mesh).
-      const double length = parameters.tensile_regularisation_length > 0 ?
-                              parameters.tensile_regularisation_length :
-                              element_length;
+      const double length =
+        damage_length(parameters.tensile_regularisation_length, element_length);
       const double eps_f =
         std::max(2 * parameters.tensile_fracture_energy / (f_t * length),
                  1.01 * kappa_0);
