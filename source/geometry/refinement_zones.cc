@@ -66,10 +66,21 @@ namespace rockcut
           contact_high[2] += half_width;
         }
 
-      return {{BoundingBox<dim>(std::make_pair(band_low, band_high)),
-               refinement.groove_levels},
-              {BoundingBox<dim>(std::make_pair(contact_low, contact_high)),
-               refinement.groove_levels + refinement.contact_levels}};
+      // The floor strip: the band's extent along the path, at the depth.
+      Point<dim> floor_low = band_low, floor_high = band_high;
+      floor_low[1]  = -(path.depth() + refinement.floor_half_thickness);
+      floor_high[1] = -(path.depth() - refinement.floor_half_thickness);
+
+      std::vector<RefinementZone<dim>> zones = {
+        {BoundingBox<dim>(std::make_pair(band_low, band_high)),
+         refinement.groove_levels},
+        {BoundingBox<dim>(std::make_pair(contact_low, contact_high)),
+         refinement.groove_levels + refinement.contact_levels}};
+      if (refinement.floor_levels > 0)
+        zones.push_back(
+          {BoundingBox<dim>(std::make_pair(floor_low, floor_high)),
+           refinement.groove_levels + refinement.floor_levels});
+      return zones;
     }
 
     template double

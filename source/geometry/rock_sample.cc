@@ -201,6 +201,22 @@ namespace rockcut
                     "Half-size of the first-contact refinement box. Unit: "
                     "length.");
       declare_entry(prm,
+                    "Floor refinement levels",
+                    "0",
+                    Patterns::Integer(0, 4),
+                    "Extra levels, beyond the groove band, in a strip "
+                    "along the whole band at the depth of cut (the groove's "
+                    "floor). Whole cells are eroded, so the floor is cut "
+                    "down to the next mesh line below the depth of cut; a "
+                    "finer strip there removes less rock below the floor. "
+                    "No unit.");
+      declare_entry(prm,
+                    "Floor band half-thickness",
+                    "0.1 mm",
+                    QuantityPattern(Quantity::length, 0, 10),
+                    "The floor strip reaches this far above and below the "
+                    "depth of cut. Unit: length.");
+      declare_entry(prm,
                     "Number of cycles",
                     "1",
                     Patterns::Integer(1, 10),
@@ -224,6 +240,10 @@ namespace rockcut
       contact_levels = prm.get_integer("Contact refinement levels");
       contact_radius =
         units::parse_quantity(prm.get("Contact refinement radius"),
+                              Quantity::length);
+      floor_levels = prm.get_integer("Floor refinement levels");
+      floor_half_thickness =
+        units::parse_quantity(prm.get("Floor band half-thickness"),
                               Quantity::length);
       n_cycles = prm.get_integer("Number of cycles");
       prm.leave_subsection();

@@ -170,7 +170,8 @@ namespace rockcut
        * nominal MSE, Fc and Fn over the placements that converged and passed
        * their self-checks (an MSE only where it is finite: a short cut may
        * remove nothing in its window), the standard errors of the MSE, Fc
-       * and Fn, the aggressiveness and force angle of the mean forces, the
+       * and Fn (not a number where, of several placements, only one value is
+       * usable), the aggressiveness and force angle of the mean forces, the
        * summed wall time, and the first failure as the status.
        */
       CaseResult
@@ -216,6 +217,12 @@ namespace rockcut
           return r;
         std::tie(r.cutting_force, r.cutting_force_error) = mean_and_error(fc);
         std::tie(r.normal_force, r.normal_force_error)   = mean_and_error(fn);
+        // Of several placements, one usable value has no error to report
+        // (not an error of 0).
+        if (runs.size() > 1 && mse.size() < 2)
+          r.mse_error = nan;
+        if (runs.size() > 1 && fc.size() < 2)
+          r.cutting_force_error = r.normal_force_error = nan;
         // As postprocess::SteadyWindow: 0 where the mean normal force is 0.
         r.aggressiveness =
           r.normal_force != 0 ? r.cutting_force / r.normal_force : 0;

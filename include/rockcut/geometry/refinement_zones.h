@@ -26,7 +26,10 @@ namespace rockcut
      * margin" below the depth up to the surface, along the whole path with
      * "Band margin" around it) refined "Groove refinement levels" times, and
      * a box of half-size "Contact refinement radius" around the first
-     * contact refined "Contact refinement levels" more times.
+     * contact refined "Contact refinement levels" more times, and, with
+     * "Floor refinement levels" > 0, the strip of "Floor band
+     * half-thickness" about the depth of cut along the band refined that
+     * many more times.
      */
     template <int dim>
     std::vector<RefinementZone<dim>>

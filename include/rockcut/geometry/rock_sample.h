@@ -117,6 +117,11 @@ namespace rockcut
       unsigned int contact_levels = 1;
       /** Radius of the first-contact refinement zone, in m. */
       double contact_radius = 1e-3;
+      /** Extra levels (beyond the band) in the strip around the groove floor.
+       */
+      unsigned int floor_levels = 0;
+      /** Half-thickness of the floor strip about the depth of cut, in m. */
+      double floor_half_thickness = 0.1e-3;
       /** Number of global refinement cycles of a run (convergence studies). */
       unsigned int n_cycles = 1;
 
