@@ -138,6 +138,11 @@ main(int argc, char **argv)
              "subsection Rock sample\n set Mesh line depth = 5 mm\nend",
              {"Rock sample/Mesh line depth", "height"});
   check_case(log,
+             "floor strip reaching the surface",
+             "subsection Mesh refinement\n set Floor refinement levels = 1\n "
+             "set Floor band half-thickness = 5 mm\nend",
+             {"Mesh refinement/Floor band half-thickness", "depth of cut"});
+  check_case(log,
              "study groove levels not increasing",
              "subsection Parametric study\n set Groove refinement levels = 3, "
              "2\nend",

@@ -133,6 +133,16 @@ namespace rockcut
               ") must be below the sample height 'Rock sample/Height' (" +
               format_quantity(sample.height, Quantity::length) +
               "); reduce the depth or make the sample taller");
+    require(refinement.floor_levels == 0 ||
+              refinement.floor_half_thickness < indentation_depth(),
+            "Mesh refinement/Floor band half-thickness",
+            "the floor strip (" +
+              format_quantity(refinement.floor_half_thickness,
+                              Quantity::length) +
+              " about the depth of cut " +
+              format_quantity(indentation_depth(), Quantity::length) +
+              ") would reach the surface; make it thinner than the depth "
+              "of cut or set 'Floor refinement levels = 0'");
     require(cutter.build_up_thickness == 0 || dimension == 2,
             "Cutter/Build-up thickness",
             "a build-up is modelled in 2D only; set 'Dimension = 2' or "
