@@ -41,6 +41,9 @@ subsection Cutter
 end
 )";
 
+  /** The groove cell of parameters_text: Coarse cell size / 2^1, in m. */
+  const double groove_cell = 0.25e-3 / 2;
+
   /** Cell sizes found in the parts of the mesh the test looks at, in m. */
   struct ZoneSizes
   {
@@ -51,12 +54,13 @@ end
 
   /** Build the model with @p floor_levels and measure its cells. */
   ZoneSizes
-  measure(const unsigned int floor_levels, const double depth)
+  measure(const unsigned int floor_levels)
   {
     const MPI_Comm comm = MPI_COMM_WORLD;
     RunParameters  p    = read_run_parameters_from_string(parameters_text);
     p.refinement.floor_levels = floor_levels;
     const double half         = p.refinement.floor_half_thickness;
+    const double depth        = p.cutter.depth_of_cut;
     const auto   obstacle = geometry::make_obstacle<2>(p.obstacle, p.cutter);
     const auto   path = geometry::make_obstacle_path<2>(p.obstacle, p.cutter);
     solver::FEModel<2> model(comm,
@@ -83,7 +87,7 @@ end
               s.floor_min = std::min(s.floor_min, size);
               s.floor_max = std::max(s.floor_max, size);
             }
-          else if (bottom > -(depth - half) + 0.125e-3)
+          else if (bottom > -(depth - half) + groove_cell)
             {
               s.above_min = std::min(s.above_min, size);
               s.above_max = std::max(s.above_max, size);
@@ -105,11 +109,10 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log               log;
-  const double                     depth  = 0.45e-3;
-  const double                     groove = 0.25e-3 / 2;
+  const double                     groove = groove_cell;
   const double                     tol    = 1e-6 * groove;
 
-  const ZoneSizes plain = measure(0, depth);
+  const ZoneSizes plain = measure(0);
   log.check_relative("no floor levels: the strip's cells are groove cells "
                      "(largest)",
                      plain.floor_max,
@@ -121,7 +124,7 @@ main(int argc, char **argv)
                      groove,
                      1e-9);
 
-  const ZoneSizes floor = measure(1, depth);
+  const ZoneSizes floor = measure(1);
   log.check("one floor level: every cell reaching into the strip is half a "
             "groove cell",
             std::abs(floor.floor_max - groove / 2) < tol &&
