@@ -12,38 +12,20 @@
 #include <deal.II/base/mpi.h>
 
 #include <rockcut/contact/contact_search.h>
-#include <rockcut/geometry/obstacle_setup.h>
-#include <rockcut/geometry/refinement_zones.h>
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/erosion.h>
 #include <rockcut/solver/mechanics_assembler.h>
 
 #include "rockcut_tests.h"
 
+#include "rockcut_test_model.h"
+
 using namespace rockcut;
 using namespace dealii;
 
 namespace
 {
-  const char *parameters_text = R"(
-set Dimension = 2
-subsection Rock sample
-  set Length = 4 mm
-  set Height = 2 mm
-  set Width = 1 mm
-  set Coarse cell size = 0.25 mm
-end
-subsection Mesh refinement
-  set Groove refinement levels = 1
-  set Band depth margin = 0.5 mm
-  set Band margin = 0.5 mm
-  set Contact refinement levels = 0
-end
-subsection Cutter
-  set Depth of cut = 0.5 mm
-  set Initial position = 1 mm
-  set Cut length = 1 mm
-end
+  const std::string parameters_text = rockcut_tests::small_sample_2d() + R"(
 subsection Material
   subsection Damage
     set Enable damage = true
@@ -79,10 +61,8 @@ main(int argc, char **argv)
   rockcut_tests::Log               log;
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const RunParameters p = read_run_parameters_from_string(parameters_text);
-  const auto obstacle   = geometry::make_obstacle<2>(p.obstacle, p.cutter);
-  const auto path       = geometry::make_obstacle_path<2>(p.obstacle, p.cutter);
-  solver::FEModel<2> model(
-    comm, p, geometry::make_refinement_zones(p.refinement, path, *obstacle), 0);
+  const auto          model_pointer = rockcut_tests::make_model_2d(p, comm);
+  solver::FEModel<2> &model         = *model_pointer;
   log.check("the mesh has hanging nodes",
             Utilities::MPI::max(model.hanging_nodes.n_constraints(), comm) > 0);
 

@@ -7,37 +7,24 @@
 // the hanging-node constraints of a distributed, locally refined mesh.
 #include <deal.II/base/mpi.h>
 
-#include <rockcut/geometry/obstacle_setup.h>
-#include <rockcut/geometry/refinement_zones.h>
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/fe_model.h>
 
 #include "rockcut_tests.h"
+
+#include "rockcut_test_model.h"
 
 using namespace rockcut;
 using namespace dealii;
 
 namespace
 {
-  const char *parameters_text = R"(
-set Dimension = 2
-subsection Rock sample
-  set Length = 4 mm
-  set Height = 2 mm
-  set Width = 1 mm
-  set Coarse cell size = 0.25 mm
-end
+  const std::string parameters_text = rockcut_tests::small_sample_2d() + R"(
 subsection Mesh refinement
-  set Groove refinement levels = 1
-  set Band depth margin = 0.5 mm
-  set Band margin = 0.5 mm
-  set Contact refinement levels = 0
   set Floor band half-thickness = 0.05 mm
 end
 subsection Cutter
   set Depth of cut = 0.45 mm
-  set Initial position = 1 mm
-  set Cut length = 1 mm
 end
 )";
 
@@ -58,17 +45,11 @@ end
   {
     const MPI_Comm comm = MPI_COMM_WORLD;
     RunParameters  p    = read_run_parameters_from_string(parameters_text);
-    p.refinement.floor_levels = floor_levels;
-    const double half         = p.refinement.floor_half_thickness;
-    const double depth        = p.cutter.depth_of_cut;
-    const auto   obstacle = geometry::make_obstacle<2>(p.obstacle, p.cutter);
-    const auto   path = geometry::make_obstacle_path<2>(p.obstacle, p.cutter);
-    solver::FEModel<2> model(comm,
-                             p,
-                             geometry::make_refinement_zones(p.refinement,
-                                                             path,
-                                                             *obstacle),
-                             0);
+    p.refinement.floor_levels       = floor_levels;
+    const double half               = p.refinement.floor_half_thickness;
+    const double depth              = p.cutter.depth_of_cut;
+    const auto   model_pointer      = rockcut_tests::make_model_2d(p, comm);
+    const solver::FEModel<2> &model = *model_pointer;
 
     ZoneSizes s;
     for (const auto &cell : model.triangulation->active_cell_iterators())

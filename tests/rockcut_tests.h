@@ -134,6 +134,37 @@ namespace rockcut_tests
       }
     return rows;
   }
+
+  /**
+   * The small 2D sample of the erosion, floor-strip and release-load tests:
+   * 4 mm x 2 mm, coarse cells of 0.25 mm, one groove level around a 0.5 mm
+   * depth of cut. Append subsections to change or add entries (a later
+   * 'set' of the same entry wins).
+   */
+  inline std::string
+  small_sample_2d()
+  {
+    return R"(
+set Dimension = 2
+subsection Rock sample
+  set Length = 4 mm
+  set Height = 2 mm
+  set Width = 1 mm
+  set Coarse cell size = 0.25 mm
+end
+subsection Mesh refinement
+  set Groove refinement levels = 1
+  set Band depth margin = 0.5 mm
+  set Band margin = 0.5 mm
+  set Contact refinement levels = 0
+end
+subsection Cutter
+  set Depth of cut = 0.5 mm
+  set Initial position = 1 mm
+  set Cut length = 1 mm
+end
+)";
+  }
 } // namespace rockcut_tests
 
 #endif

@@ -57,6 +57,18 @@ namespace rockcut
                     "After cells fail, the step is solved again at the same "
                     "load, up to this many times, so that the failure can "
                     "spread before the load advances. No unit.");
+      declare_entry(prm,
+                    "Release ramp steps",
+                    "0",
+                    Patterns::Integer(0, 1000),
+                    "When the solve at the same load after a removal fails, "
+                    "release the removed cells' forces on the rock (and the "
+                    "confining pressure's move onto the exposed faces) over "
+                    "this many sub-steps instead, each starting from the "
+                    "previous equilibrium, as ABAQUS ramps the forces of "
+                    "removed elements down over a step. 0: no ramp; the "
+                    "removal is left to the next load step, as before. No "
+                    "unit.");
       prm.leave_subsection();
     }
 
@@ -64,14 +76,15 @@ namespace rockcut
     ErosionParameters::parse(ParameterHandler &prm)
     {
       prm.enter_subsection("Erosion");
-      enabled          = prm.get_bool("Enable erosion");
-      criterion        = prm.get("Failure criterion") == "any point" ?
-                           FailureCriterion::any_point :
-                           FailureCriterion::all_points;
-      erosion_strain   = prm.get_double("Erosion plastic strain");
-      remove_fragments = prm.get_bool("Remove fragments");
-      groove_band_only = prm.get("Erodible region") == "groove band";
-      max_passes       = prm.get_integer("Maximum passes per step");
+      enabled            = prm.get_bool("Enable erosion");
+      criterion          = prm.get("Failure criterion") == "any point" ?
+                             FailureCriterion::any_point :
+                             FailureCriterion::all_points;
+      erosion_strain     = prm.get_double("Erosion plastic strain");
+      remove_fragments   = prm.get_bool("Remove fragments");
+      groove_band_only   = prm.get("Erodible region") == "groove band";
+      max_passes         = prm.get_integer("Maximum passes per step");
+      release_ramp_steps = prm.get_integer("Release ramp steps");
       prm.leave_subsection();
     }
   } // namespace solver

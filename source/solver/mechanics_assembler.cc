@@ -179,6 +179,22 @@ namespace rockcut
             residual.add(cell_dofs.back(), cell_residuals.back());
           }
       residual.compress(VectorOperation::add);
+      if (release_factor != 0)
+        residual.add(-release_factor, release_vector);
+    }
+
+    template <int dim>
+    void
+    MechanicsAssembler<dim>::set_release_load(
+      const TrilinosWrappers::MPI::Vector &offset,
+      const double                         factor)
+    {
+      release_loads.clear();
+      release_factor = factor;
+      release_vector = offset;
+      for (const auto dof : offset.locally_owned_elements())
+        if (offset[dof] != 0)
+          release_loads.emplace_back(dof, offset[dof]);
     }
 
     template <int dim>
@@ -311,6 +327,12 @@ namespace rockcut
         {
           dof[0]   = load.first;
           value(0) = sign * load.second;
+          constraints.distribute_local_to_global(value, dof, vector);
+        }
+      for (const auto &load : release_loads)
+        {
+          dof[0]   = load.first;
+          value(0) = sign * release_factor * load.second;
           constraints.distribute_local_to_global(value, dof, vector);
         }
     }

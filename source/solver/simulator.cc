@@ -205,12 +205,151 @@ namespace rockcut
       };
 
       /**
+       * The residual change a removal makes at the last equilibrium: the
+       * residual of the model with the cells removed and the contact
+       * surface rebuilt, at @p solution, minus @p old_residual, the
+       * residual there before the removal (both uncondensed, owned
+       * entries). It holds the forces the removed cells exerted on the rock
+       * and the confining pressure's move onto the exposed faces.
+       */
+      template <int dim>
+      TrilinosWrappers::MPI::Vector
+      removal_residual_change(CycleContext<dim>                   &c,
+                              const TrilinosWrappers::MPI::Vector &solution,
+                              const TrilinosWrappers::MPI::Vector &old_residual)
+      {
+        TrilinosWrappers::MPI::Vector ghosted(c.model.owned,
+                                              c.model.relevant,
+                                              c.model.comm);
+        ghosted = solution;
+        TrilinosWrappers::MPI::Vector change(c.model.owned, c.model.comm);
+        c.assembler.assemble_residual(ghosted, 1.0, change);
+        c.model.reset_trial_history();
+        for (const auto dof : c.model.owned)
+          change[dof] -= old_residual[dof];
+        change.compress(VectorOperation::insert);
+        return change;
+      }
+
+      /**
+       * Release a removal over 'Erosion/Release ramp steps' sub-steps at the
+       * same load: with g the residual change of removal_residual_change()
+       * at the last equilibrium, sub-step k of N solves r(u) - (1 - k/N) g
+       * = 0 from the equilibrium of sub-step k - 1 and commits the history
+       * (sub-step 0 is the last equilibrium itself; sub-step N is the model
+       * with the cells removed). Each sub-step gets 1/N of the step's time
+       * increment. On return the context holds the last sub-step that
+       * converged; the number of converged sub-steps is returned and the
+       * iterations are added to @p step_report.
+       */
+      template <int dim>
+      unsigned int
+      release_gradually(CycleContext<dim>                   &c,
+                        const RunParameters                 &p,
+                        const TrilinosWrappers::MPI::Vector &old_residual,
+                        NewtonReport                        &step_report)
+      {
+        const unsigned int n  = p.erosion.release_ramp_steps;
+        const double       dt = c.assembler.get_time_increment();
+        const TrilinosWrappers::MPI::Vector change =
+          removal_residual_change(c, c.solution, old_residual);
+        c.assembler.set_time_increment(dt / n);
+        unsigned int converged = 0;
+        for (unsigned int k = 1; k <= n; ++k)
+          {
+            const TrilinosWrappers::MPI::Vector saved_solution = c.solution;
+            const TrilinosWrappers::MPI::Vector saved_residual = c.residual;
+            const ContactState<dim>             saved_contact  = c.contact;
+            c.assembler.set_release_load(change, 1.0 - double(k) / n);
+            const NewtonReport sub = c.newton.solve(
+              c.solution, *c.obstacle, 1.0, c.contact, c.residual);
+            if (!sub.converged)
+              {
+                c.solution = saved_solution;
+                c.residual = saved_residual;
+                c.contact  = saved_contact;
+                c.model.reset_trial_history();
+                break;
+              }
+            c.model.commit_history();
+            step_report.iterations += sub.iterations;
+            step_report.linear_iterations += sub.linear_iterations;
+            converged = k;
+          }
+        c.assembler.clear_release_load();
+        c.assembler.set_time_increment(dt);
+        return converged;
+      }
+
+      /** The state of the last equilibrium before an erosion pass. */
+      template <int dim>
+      struct SavedEquilibrium
+      {
+        const TrilinosWrappers::MPI::Vector &solution;
+        const TrilinosWrappers::MPI::Vector &residual;
+        const ContactState<dim>             &contact;
+      };
+
+      /**
+       * After the solve of erosion pass @p pass failed with @p failure:
+       * restore the last equilibrium @p saved, try release_gradually() if
+       * 'Erosion/Release ramp steps' is positive, and print what happened.
+       * Returns whether the removal is equilibrated (then further passes
+       * may follow); if not, the context holds the last equilibrium (or
+       * the ramp's last converged sub-step) and the next load step
+       * equilibrates the rest.
+       */
+      template <int dim>
+      bool
+      recover_failed_relax(CycleContext<dim>           &c,
+                           const RunParameters         &p,
+                           ConditionalOStream          &pcout,
+                           const unsigned int           pass,
+                           const std::string           &failure,
+                           const SavedEquilibrium<dim> &saved,
+                           NewtonReport                &step_report)
+      {
+        c.solution = saved.solution;
+        c.residual = saved.residual;
+        c.contact  = saved.contact;
+        c.model.reset_trial_history();
+        pcout << "    erosion pass " << pass + 1
+              << ": the solve after the removal did not converge (" << failure
+              << ")";
+        const unsigned int n        = p.erosion.release_ramp_steps;
+        unsigned int       released = 0;
+        if (n > 0)
+          {
+            c.rebuild_contact(p);
+            c.contact.obstacle_motion = Tensor<1, dim>();
+            released = release_gradually(c, p, saved.residual, step_report);
+            pcout << "; released over " << n << " sub-steps: " << released
+                  << " converged";
+          }
+        if (released == 0)
+          {
+            c.contact       = saved.contact;
+            c.contact_stale = true;
+          }
+        if (n == 0 || released < n)
+          {
+            pcout << "; the next load step equilibrates it" << std::endl;
+            return false;
+          }
+        pcout << std::endl;
+        return true;
+      }
+
+      /**
        * Remove the cells that failed in the step just committed, rebuild the
        * contact surface and solve again at the same load, until nothing
        * more fails or 'Erosion/Maximum passes per step' is reached. A pass
-       * whose Newton solve fails is undone (solution, residual and contact
-       * state of the last equilibrium are restored; the removal stays and is
-       * equilibrated by the next load step) and the fact is printed.
+       * whose Newton solve fails is retried with release_gradually() if
+       * 'Erosion/Release ramp steps' is positive. If that does not reach
+       * the end either, the pass is undone (solution, residual and contact
+       * state of the last equilibrium are restored, or of the ramp's last
+       * converged sub-step; the removal stays and is equilibrated by the
+       * next load step) and the fact is printed.
        */
       template <int dim>
       void
@@ -238,22 +377,21 @@ namespace rockcut
             c.contact.obstacle_motion = Tensor<1, dim>();
             const NewtonReport relax  = c.newton.solve(
               c.solution, *c.obstacle, 1.0, c.contact, c.residual);
-            if (!relax.converged)
+            if (relax.converged)
               {
-                c.solution      = saved_solution;
-                c.residual      = saved_residual;
-                c.contact       = saved_contact;
-                c.contact_stale = true;
-                c.model.reset_trial_history();
-                pcout << "    erosion pass " << pass + 1
-                      << ": the solve after the removal did not converge ("
-                      << relax.failure
-                      << "); the next load step equilibrates it" << std::endl;
-                return;
+                c.model.commit_history();
+                step_report.iterations += relax.iterations;
+                step_report.linear_iterations += relax.linear_iterations;
               }
-            c.model.commit_history();
-            step_report.iterations += relax.iterations;
-            step_report.linear_iterations += relax.linear_iterations;
+            else if (!recover_failed_relax(
+                       c,
+                       p,
+                       pcout,
+                       pass,
+                       relax.failure,
+                       {saved_solution, saved_residual, saved_contact},
+                       step_report))
+              return;
             if (pass + 1 >= p.erosion.max_passes)
               return;
           }

@@ -40,6 +40,11 @@ namespace rockcut
        * were removed, before the load advances.
        */
       unsigned int max_passes = 4;
+      /**
+       * Sub-steps over which the forces of removed cells are released when
+       * the plain solve after a removal fails (0: no ramp).
+       */
+      unsigned int release_ramp_steps = 0;
 
       /** Declare the entries of subsection "Erosion". */
       static void

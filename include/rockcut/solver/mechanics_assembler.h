@@ -110,6 +110,34 @@ namespace rockcut
       }
 
       /**
+       * Add @p factor times @p offset (owned entries, N) to the residual:
+       * assemble_residual() subtracts it from its result, and the condensed
+       * residual and the Newton right-hand side see it as the external
+       * nodal forces factor * offset. It turns the residual r(u) into
+       * r(u) - factor * offset, the homotopy that releases the forces of
+       * removed cells gradually (factor from 1 to 0). Factor 0 or an empty
+       * call removes it.
+       */
+      void
+      set_release_load(const TrilinosWrappers::MPI::Vector &offset,
+                       const double                         factor);
+
+      /** Remove the release load of set_release_load(). */
+      void
+      clear_release_load()
+      {
+        release_loads.clear();
+        release_factor = 0;
+      }
+
+      /** The time increment of the current load step, in s. */
+      double
+      get_time_increment() const
+      {
+        return time_increment;
+      }
+
+      /**
        * Replace the equations of slipping contact nodes by
        * r - mu (n . r) s = 0 (consistent friction) in the condensed residual
        * and in the Newton system, tangent included. Each rank gives the rows
@@ -156,6 +184,12 @@ namespace rockcut
       std::vector<std::vector<types::global_dof_index>>       cell_dofs;
       PlasticityStatistics                                    local_statistics;
       std::vector<std::pair<types::global_dof_index, double>> nodal_loads;
+      /** Owned nonzero entries of the release load's offset, N. */
+      std::vector<std::pair<types::global_dof_index, double>> release_loads;
+      /** The factor of the release load. */
+      double release_factor = 0;
+      /** The release load as a vector, for assemble_residual(). */
+      TrilinosWrappers::MPI::Vector release_vector;
 
       std::vector<contact::FrictionRow<dim>> friction_rows;
       /** Dof -> (friction row, component). */
@@ -174,7 +208,10 @@ namespace rockcut
                           Vector<double>     &cell_vector,
                           FullMatrix<double> *cell_matrix) const;
 
-      /** Add sign times the nodal loads to @p vector through constraints. */
+      /**
+       * Add sign times the nodal loads and the release load to @p vector
+       * through constraints.
+       */
       void
       add_nodal_loads(const AffineConstraints<double> &constraints,
                       const double                     sign,
