@@ -239,11 +239,21 @@ namespace rockcut
        * (sub-step 0 is the last equilibrium itself; sub-step N is the model
        * with the cells removed). Each sub-step gets 1/N of the step's time
        * increment. On return the context holds the last sub-step that
-       * converged; the number of converged sub-steps is returned and the
-       * iterations are added to @p step_report.
+       * converged; the report says how many converged and why the next one
+       * failed, and the iterations are added to @p step_report.
        */
+      /** What release_gradually() reached. */
+      struct ReleaseReport
+      {
+        /** Sub-steps that converged. */
+        unsigned int converged = 0;
+        /** The failed sub-step's failure and first and last free residual. */
+        std::string failure;
+        double      first_residual = 0, last_residual = 0;
+      };
+
       template <int dim>
-      unsigned int
+      ReleaseReport
       release_gradually(CycleContext<dim>                   &c,
                         const RunParameters                 &p,
                         const TrilinosWrappers::MPI::Vector &old_residual,
@@ -254,7 +264,7 @@ namespace rockcut
         const TrilinosWrappers::MPI::Vector change =
           removal_residual_change(c, c.solution, old_residual);
         c.assembler.set_time_increment(dt / n);
-        unsigned int converged = 0;
+        ReleaseReport report;
         for (unsigned int k = 1; k <= n; ++k)
           {
             const TrilinosWrappers::MPI::Vector saved_solution = c.solution;
@@ -265,6 +275,12 @@ namespace rockcut
               c.solution, *c.obstacle, 1.0, c.contact, c.residual);
             if (!sub.converged)
               {
+                report.failure = sub.failure;
+                if (!sub.residual_history.empty())
+                  {
+                    report.first_residual = sub.residual_history.front();
+                    report.last_residual  = sub.residual_history.back();
+                  }
                 c.solution = saved_solution;
                 c.residual = saved_residual;
                 c.contact  = saved_contact;
@@ -274,11 +290,11 @@ namespace rockcut
             c.model.commit_history();
             step_report.iterations += sub.iterations;
             step_report.linear_iterations += sub.linear_iterations;
-            converged = k;
+            report.converged = k;
           }
         c.assembler.clear_release_load();
         c.assembler.set_time_increment(dt);
-        return converged;
+        return report;
       }
 
       /** The state of the last equilibrium before an erosion pass. */
@@ -322,9 +338,15 @@ namespace rockcut
           {
             c.rebuild_contact(p);
             c.contact.obstacle_motion = Tensor<1, dim>();
-            released = release_gradually(c, p, saved.residual, step_report);
+            const ReleaseReport ramp =
+              release_gradually(c, p, saved.residual, step_report);
+            released = ramp.converged;
             pcout << "; released over " << n << " sub-steps: " << released
                   << " converged";
+            if (released < n)
+              pcout << " (sub-step " << released + 1 << ": " << ramp.failure
+                    << ", free residual " << ramp.first_residual << " -> "
+                    << ramp.last_residual << (dim == 2 ? " N/m)" : " N)");
           }
         if (released == 0)
           {
