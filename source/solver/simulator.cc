@@ -261,9 +261,11 @@ namespace rockcut
       {
         const unsigned int n  = p.erosion.release_ramp_steps;
         const double       dt = c.assembler.get_time_increment();
+        // g with the sub-steps' time increment, so that sub-step 0 is the
+        // last equilibrium exactly (viscous damage included).
+        c.assembler.set_time_increment(dt / n);
         const TrilinosWrappers::MPI::Vector change =
           removal_residual_change(c, c.solution, old_residual);
-        c.assembler.set_time_increment(dt / n);
         ReleaseReport report;
         for (unsigned int k = 1; k <= n; ++k)
           {
