@@ -231,6 +231,16 @@ namespace rockcut
         return change;
       }
 
+      /** What release_gradually() reached. */
+      struct ReleaseReport
+      {
+        /** Sub-steps that converged. */
+        unsigned int converged = 0;
+        /** The failed sub-step's failure and first and last free residual. */
+        std::string failure;
+        double      first_residual = 0, last_residual = 0;
+      };
+
       /**
        * Release a removal over 'Erosion/Release ramp steps' sub-steps at the
        * same load: with g the residual change of removal_residual_change()
@@ -242,16 +252,6 @@ namespace rockcut
        * converged; the report says how many converged and why the next one
        * failed, and the iterations are added to @p step_report.
        */
-      /** What release_gradually() reached. */
-      struct ReleaseReport
-      {
-        /** Sub-steps that converged. */
-        unsigned int converged = 0;
-        /** The failed sub-step's failure and first and last free residual. */
-        std::string failure;
-        double      first_residual = 0, last_residual = 0;
-      };
-
       template <int dim>
       ReleaseReport
       release_gradually(CycleContext<dim>                   &c,
