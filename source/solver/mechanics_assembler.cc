@@ -180,7 +180,11 @@ namespace rockcut
           }
       residual.compress(VectorOperation::add);
       if (release_factor != 0)
-        residual.add(-release_factor, release_vector);
+        {
+          for (const auto &load : release_loads)
+            residual[load.first] -= release_factor * load.second;
+          residual.compress(VectorOperation::insert);
+        }
     }
 
     template <int dim>
@@ -191,7 +195,6 @@ namespace rockcut
     {
       release_loads.clear();
       release_factor = factor;
-      release_vector = offset;
       for (const auto dof : offset.locally_owned_elements())
         if (offset[dof] != 0)
           release_loads.emplace_back(dof, offset[dof]);

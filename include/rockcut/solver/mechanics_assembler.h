@@ -188,8 +188,6 @@ namespace rockcut
       std::vector<std::pair<types::global_dof_index, double>> release_loads;
       /** The factor of the release load. */
       double release_factor = 0;
-      /** The release load as a vector, for assemble_residual(). */
-      TrilinosWrappers::MPI::Vector release_vector;
 
       std::vector<contact::FrictionRow<dim>> friction_rows;
       /** Dof -> (friction row, component). */
