@@ -94,7 +94,8 @@ main(int argc, char **argv)
                           "cutting_force_N",
                           "normal_force_N",
                           "aggressiveness",
-                          "force_angle_deg"})
+                          "force_angle_deg",
+                          "unequilibrated_removals"})
     log.check(std::string("summary.json has ") + key, numbers.count(key) == 1);
   if (numbers.count("cutting_force_N") && numbers.count("normal_force_N") &&
       numbers.count("aggressiveness") && numbers.count("force_angle_deg"))

@@ -2,6 +2,8 @@
 // prm/paper_fem_2d.prm (the test paper_fem_2d's), whose solve after one
 // removal fails, run without the ramp and with 16 ramp sub-steps.
 //  - Both runs converge and pass their self-checks.
+//  - Without the ramp at least one step records a removal left
+//    unequilibrated (StepRecord::removal_unequilibrated).
 //  - They differ: the ramp converged at least one sub-step and changed the
 //    state after that removal (if none converged, the state would be
 //    restored and the runs would be the same to the last digit).
@@ -42,6 +44,16 @@ namespace
     return std::abs(a - b) <= 1e-9 * scale;
   }
 
+  /** The steps of @p result that left a removal unequilibrated. */
+  unsigned int
+  unequilibrated_removals(const solver::RunResult &result)
+  {
+    unsigned int n = 0;
+    for (const auto &step : result.steps)
+      n += step.removal_unequilibrated ? 1 : 0;
+    return n;
+  }
+
   /** Whether every self-check of @p result passed. */
   bool
   all_checks_pass(const solver::RunResult &result)
@@ -65,6 +77,10 @@ main(int argc, char **argv)
   log.check("with 16 ramp sub-steps: every self-check passes",
             all_checks_pass(ramped));
 
+  // The premise: without the ramp a solve after a removal fails, and the
+  // record says so.
+  log.check("without the ramp: a removal is left to the next load step",
+            unequilibrated_removals(plain) > 0);
   double scale = 0;
   for (const auto &step : plain.steps)
     scale = std::max(scale, std::abs(step.cutting_force));

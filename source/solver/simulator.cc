@@ -373,10 +373,11 @@ namespace rockcut
        * the end either, the pass is undone (solution, residual and contact
        * state of the last equilibrium are restored, or of the ramp's last
        * converged sub-step; the removal stays and is equilibrated by the
-       * next load step) and the fact is printed.
+       * next load step) and the fact is printed. Returns whether every
+       * removal of the step was equilibrated.
        */
       template <int dim>
-      void
+      bool
       erode_and_relax(CycleContext<dim>   &c,
                       const RunParameters &p,
                       ConditionalOStream  &pcout,
@@ -386,7 +387,7 @@ namespace rockcut
           {
             const ErosionReport removed = c.erosion.erode();
             if (!removed.removed_anything())
-              return;
+              return true;
             if (!p.output.test_output || removed.fragment_cells > 0)
               pcout << "    erosion pass " << pass + 1 << ": "
                     << removed.failed_cells << " failed cells, "
@@ -415,10 +416,11 @@ namespace rockcut
                        relax.failure,
                        {saved_solution, saved_residual, saved_contact},
                        step_report))
-              return;
+              return false;
             if (pass + 1 >= p.erosion.max_passes)
-              return;
+              return true;
           }
+        return true;
       }
 
       /**
@@ -758,7 +760,8 @@ namespace rockcut
               NewtonReport step_report = newton;
               c.contact.start_step(Tensor<1, dim>());
               const double eroded_before = c.erosion.eroded_volume();
-              erode_and_relax(c, parameters, pcout, step_report);
+              record.removal_unequilibrated =
+                !erode_and_relax(c, parameters, pcout, step_report);
               c.contact.start_step(Tensor<1, dim>());
               set_relaxed_forces(c,
                                  parameters,

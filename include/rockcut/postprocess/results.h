@@ -43,6 +43,12 @@ namespace rockcut
       unsigned int newton_iterations = 0;
       unsigned int linear_iterations = 0;
       unsigned int active_set_size   = 0;
+      /**
+       * Whether the solve after a removal of the step failed (and the
+       * release ramp, if on, did not reach its end either), so that the
+       * removal was left to the next load step to equilibrate.
+       */
+      bool removal_unequilibrated = false;
       /** Active nodes that stick (Coulomb friction). */
       unsigned int stick_nodes = 0;
       /** Quadrature points on the yield surface. */
