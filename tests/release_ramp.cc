@@ -12,6 +12,7 @@
 // (After the failed removal the next load step may still reach the same
 // equilibrium in both runs; the paths part where the history differs.)
 #include <rockcut/parameters/run_parameters.h>
+#include <rockcut/postprocess/results.h>
 #include <rockcut/solver/simulator.h>
 
 #include <cmath>
@@ -44,16 +45,6 @@ namespace
     return std::abs(a - b) <= 1e-9 * scale;
   }
 
-  /** The steps of @p result that left a removal unequilibrated. */
-  unsigned int
-  unequilibrated_removals(const solver::RunResult &result)
-  {
-    unsigned int n = 0;
-    for (const auto &step : result.steps)
-      n += step.removal_unequilibrated ? 1 : 0;
-    return n;
-  }
-
   /** Whether every self-check of @p result passed. */
   bool
   all_checks_pass(const solver::RunResult &result)
@@ -80,7 +71,7 @@ main(int argc, char **argv)
   // The premise: without the ramp a solve after a removal fails, and the
   // record says so.
   log.check("without the ramp: a removal is left to the next load step",
-            unequilibrated_removals(plain) > 0);
+            postprocess::count_unequilibrated_removals(plain.steps) > 0);
   double scale = 0;
   for (const auto &step : plain.steps)
     scale = std::max(scale, std::abs(step.cutting_force));

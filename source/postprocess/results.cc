@@ -122,6 +122,16 @@ namespace rockcut
       }
     } // namespace
 
+    unsigned int
+    count_unequilibrated_removals(const std::vector<StepRecord> &steps)
+    {
+      return std::count_if(steps.begin(),
+                           steps.end(),
+                           [](const StepRecord &step) {
+                             return step.removal_unequilibrated;
+                           });
+    }
+
     SteadyWindow
     steady_window(const std::vector<StepRecord> &steps,
                   const double                   cut_length,

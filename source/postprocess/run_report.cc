@@ -201,12 +201,11 @@ namespace rockcut
     {
       if (Utilities::MPI::this_mpi_process(comm) != 0)
         return;
-      unsigned int newton = 0, linear = 0, unequilibrated = 0;
+      unsigned int newton = 0, linear = 0;
       for (const StepRecord &r : result.steps)
         {
           newton += r.newton_iterations;
           linear += r.linear_iterations;
-          unequilibrated += r.removal_unequilibrated ? 1 : 0;
         }
       bool all_passed = true;
       for (const solver::Check &c : result.checks)
@@ -240,7 +239,8 @@ namespace rockcut
       json.add("removed_volume_m3",
                result.steps.empty() ? 0.0 : result.steps.back().eroded_volume);
       json.add("window_removed_volume_m3", w.removed_volume);
-      json.add("unequilibrated_removals", unequilibrated);
+      json.add("unequilibrated_removals",
+               count_unequilibrated_removals(result.steps));
       json.add("depth_of_cut_m", p.indentation_depth());
       json.add("confining_pressure_Pa", p.boundary.confining_pressure);
       json.add("back_rake_deg", p.cutter.back_rake_angle * 180 / M_PI);

@@ -124,6 +124,13 @@ namespace rockcut
                   const double                   start_fraction,
                   const double                   nominal_area = 0);
 
+    /**
+     * The number of @p steps whose removal was left unequilibrated
+     * (StepRecord::removal_unequilibrated).
+     */
+    unsigned int
+    count_unequilibrated_removals(const std::vector<StepRecord> &steps);
+
     /** Writes forces.csv a row at a time, flushing after each row. */
     class ForcesFile
     {
