@@ -61,6 +61,19 @@ namespace rockcut
       return response;
     }
 
+    MaterialResponse
+    RockLaw::evaluate_stress(const SymmetricTensor<2, 3> &strain,
+                             const MaterialPointState    &committed,
+                             const SymmetricTensor<2, 3> &initial_stress,
+                             const double                 time_increment,
+                             const double                 element_length) const
+    {
+      MaterialResponse response = damaged_response(
+        strain, committed, initial_stress, time_increment, element_length);
+      response.tangent = 0;
+      return response;
+    }
+
     SymmetricTensor<4, 3>
     RockLaw::damaged_tangent(const SymmetricTensor<2, 3> &strain,
                              const MaterialPointState    &committed,

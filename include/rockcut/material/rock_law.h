@@ -45,6 +45,18 @@ namespace rockcut
                const double                 time_increment = 0,
                const double                 element_length = 1e-3) const;
 
+      /**
+       * The stress and history of evaluate() without the tangent (which
+       * for a damaged point costs six further evaluations): what an
+       * explicit time integrator needs. response.tangent is left zero.
+       */
+      MaterialResponse
+      evaluate_stress(const SymmetricTensor<2, 3> &strain,
+                      const MaterialPointState    &committed,
+                      const SymmetricTensor<2, 3> &initial_stress,
+                      const double                 time_increment = 0,
+                      const double                 element_length = 1e-3) const;
+
       /** The plastic part. */
       const DruckerPragerPlasticity &
       plasticity() const
