@@ -118,15 +118,31 @@ main(int argc, char **argv)
              "1.5\n end\nend",
              {"Maximum damage", "allowed"});
   check_case(log,
-             "negative fracture energy",
-             "subsection Material\n subsection Damage\n  set Fracture energy = "
-             "-5\n end\nend",
-             {"Fracture energy", "allowed"});
+             "negative tensile fracture energy",
+             "subsection Material\n subsection Damage\n  subsection Tension "
+             "cut-off\n   set Tensile fracture energy = -5\n  end\n end\nend",
+             {"Tensile fracture energy", "allowed"});
   check_case(log,
-             "negative regularisation length",
-             "subsection Material\n subsection Damage\n  set Regularisation "
-             "length = -0.1 mm\n end\nend",
+             "negative tensile regularisation length",
+             "subsection Material\n subsection Damage\n  subsection Tension "
+             "cut-off\n   set Regularisation length = -0.1 mm\n  end\n "
+             "end\nend",
              {"Regularisation length", "positive length"});
+  check_case(log,
+             "residual friction above the peak",
+             "subsection Material\n subsection Softening\n  set Residual "
+             "friction angle = 50 deg\n end\nend",
+             {"Material/Softening/Residual friction angle", "peak"});
+  check_case(log,
+             "softening on a Drucker-Prager cone",
+             "subsection Material\n subsection Yield\n  set Surface = drucker "
+             "prager\n end\nend",
+             {"Material/Softening/Enable softening", "mohr coulomb"});
+  check_case(log,
+             "softening strain 0",
+             "subsection Material\n subsection Softening\n  set Softening "
+             "strain = 0\n end\nend",
+             {"Material/Softening/Softening strain", "positive"});
   check_case(log,
              "tensile regularisation length not a length",
              "subsection Material\n subsection Damage\n  subsection Tension "
@@ -153,7 +169,9 @@ main(int argc, char **argv)
              {"Friction coefficient", "allowed"});
   check_case(log,
              "erosion without damage",
-             "subsection Erosion\n set Enable erosion = true\nend",
+             "subsection Material\n subsection Damage\n  set Enable damage = "
+             "false\n end\nend\nsubsection Erosion\n set Enable erosion = "
+             "true\n set Distortion limit = 0\nend",
              {"Erosion/Enable erosion", "Enable damage"});
   check_case(log,
              "steady window neither auto nor a fraction",
@@ -184,11 +202,13 @@ main(int argc, char **argv)
              "Data file = no_stress.csv\nend",
              {"Calibration/Data file", "deviatoric_stress_Pa"});
   check_case(log,
-             "fitting damage of a material without damage",
-             "set Simulation type = calibration\nsubsection Calibration\n set "
-             "Data file = " SOURCE_DIR "/../data/carthage_triaxial.csv\n set "
-             "Fitted parameters = fracture energy\nend",
-             {"Calibration/Fitted parameters", "Enable damage"});
+             "fitting softening of a material without softening",
+             "set Simulation type = calibration\nsubsection Material\n "
+             "subsection Softening\n  set Enable softening = false\n "
+             "end\nend\nsubsection Calibration\n set Data file = " SOURCE_DIR
+             "/../data/carthage_triaxial.csv\n set Fitted parameters = "
+             "softening strain\nend",
+             {"Calibration/Fitted parameters", "Enable softening"});
   std::ofstream("disc_tests.csv")
     << "test_id,kind,confinement_Pa,strain_rate_per_s\nA,triaxial,0,1e-5\n";
   std::ofstream("disc_zero_sigma.csv")

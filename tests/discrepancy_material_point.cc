@@ -43,8 +43,11 @@ subsection Material
   subsection Hardening
     set Table = 0 : 70 MPa, 0.002 : 90 MPa, 0.006 : 100 MPa
   end
+  subsection Softening
+    set Softening strain = 0.01
+  end
   subsection Damage
-    set Fracture energy = 200 J/m^2
+    set Enable damage = false
   end
 end
 )";
@@ -199,7 +202,7 @@ main(int argc, char **argv)
     // A pair in which one effect needs the other first.
     const auto result = run_case(
       {"chain",
-       "post-peak softening : 0.5, confinement-dependent ductility : 1",
+       "post-peak softening : 0.5, confinement-dependent ductility : 20",
        {}});
     log.check("softening then ductility: both named, in that order",
               result.named_effects ==

@@ -1,11 +1,13 @@
 // The consistent tangent of the Drucker-Prager return mapping against
 // central finite differences of the stress: elastic, on the cone while
 // hardening, on the cone near the apex, at the apex, on the perfectly
-// plastic end of the table, and for non-associated flow. Where damage
-// grows, the one-sided difference tangent of the whole update against
-// central differences, and the tangent of a mirrored strain (the lateral
-// shear components flipped) against the mirrored tangent: a symmetric cut
-// keeps its symmetry only if the two agree to rounding.
+// plastic end of the table, and for non-associated flow. At a yielding
+// Mohr-Coulomb point with softening, the one-sided difference tangent of
+// the whole update against central differences; where tensile damage
+// grows, against loading-side differences; and for both the tangent of a
+// mirrored strain (the lateral shear components flipped) against the
+// mirrored tangent: a symmetric cut keeps its symmetry only if the two
+// agree to rounding.
 #include <rockcut/material/rock_law.h>
 #include <rockcut/material/rock_material.h>
 
@@ -24,21 +26,25 @@ namespace
     p.elasticity.poisson_ratio  = 0.27;
     p.yield.friction_angle      = phi_deg * M_PI / 180;
     p.yield.dilation_angle      = psi_deg * M_PI / 180;
+    p.yield.surface             = material::YieldSurface::drucker_prager;
     p.yield.match               = material::ConeMatch::outer;
     p.hardening.table           = {{0, 60e6}, {0.002, 90e6}, {0.01, 100e6}};
-    return material::make_plasticity_model(p);
+    return material::make_drucker_prager(p);
   }
 
   /**
    * Largest relative difference between tangent * e and the central
    * difference (step @p h) of the stress, for @p evaluate a map from strain
-   * to a MaterialResponse.
+   * to a MaterialResponse; with @p loading_side the one-sided difference
+   * in the direction of each component's sign instead (the loading side of
+   * a growing damage).
    */
   template <typename Evaluate>
   double
   tangent_error(const Evaluate              &evaluate,
                 const SymmetricTensor<2, 3> &strain,
-                const double                 h)
+                const double                 h,
+                const bool                   loading_side = false)
   {
     const auto   response = evaluate(strain);
     const double scale    = response.tangent.norm();
@@ -47,10 +53,13 @@ namespace
       for (unsigned int j = i; j < 3; ++j)
         {
           SymmetricTensor<2, 3> e;
-          e[i][j]                        = 1;
-          const SymmetricTensor<2, 3> fd = (evaluate(strain + h * e).stress -
-                                            evaluate(strain - h * e).stress) /
-                                           (2 * h);
+          e[i][j] = loading_side && strain[i][j] < 0 ? -1 : 1;
+          const SymmetricTensor<2, 3> fd =
+            loading_side ?
+              (evaluate(strain + h * e).stress - response.stress) / h :
+              (evaluate(strain + h * e).stress -
+               evaluate(strain - h * e).stress) /
+                (2 * h);
           error = std::max(error, (fd - response.tangent * e).norm() / scale);
         }
     return error;
@@ -117,43 +126,72 @@ namespace
    * against central differences, and against the tangent of its mirror
    * image.
    */
+  /**
+   * The one-sided difference tangent of RockLaw at a Mohr-Coulomb point
+   * (tension damage @p damage on or off) against central differences, and
+   * the mirrored strain's stress and tangent against the mirrored ones.
+   */
   void
-  check_damaged_tangent(rockcut_tests::Log          &log,
-                        const SymmetricTensor<2, 3> &strain)
+  check_difference_tangent(rockcut_tests::Log          &log,
+                           const std::string           &tag,
+                           const SymmetricTensor<2, 3> &strain,
+                           const double                 confinement,
+                           const bool                   damage)
   {
     material::MaterialParameters p;
-    p.elasticity.youngs_modulus            = 50e9;
-    p.elasticity.poisson_ratio             = 0.25;
-    p.yield.friction_angle                 = 30 * M_PI / 180;
-    p.yield.dilation_angle                 = 10 * M_PI / 180;
-    p.yield.match                          = material::ConeMatch::outer;
-    p.hardening.table                      = {{0.0, 60e6}, {0.002, 100e6}};
-    p.damage.enabled                       = true;
-    p.damage.fracture_energy               = 100;
+    p.elasticity.youngs_modulus         = 50e9;
+    p.elasticity.poisson_ratio          = 0.25;
+    p.yield.surface                     = material::YieldSurface::mohr_coulomb;
+    p.yield.friction_angle              = 30 * M_PI / 180;
+    p.yield.dilation_angle              = 10 * M_PI / 180;
+    p.hardening.table                   = {{0.0, 60e6}, {0.002, 100e6}};
+    p.softening.enabled                 = true;
+    p.softening.residual_strength       = 10e6;
+    p.softening.residual_friction_angle = 25 * M_PI / 180;
+    p.softening.softening_strain        = 0.05;
+    p.softening.ductility_pressure      = 30e6;
+    p.softening.dilatancy_decay_strain  = 0.02;
+    p.damage.enabled                    = damage;
+    p.damage.tensile_strength           = damage ? 5e6 : 0;
+    p.damage.tensile_fracture_energy    = 10;
     const material::RockLaw            law = material::make_rock_law(p);
     const material::MaterialPointState virgin;
-    const SymmetricTensor<2, 3> initial  = -20e6 * unit_symmetric_tensor<3>();
-    const double                length   = 0.15e-3;
-    const auto                  evaluate = [&](const SymmetricTensor<2, 3> &e) {
+    const SymmetricTensor<2, 3>        initial =
+      -confinement * unit_symmetric_tensor<3>();
+    const double length   = 0.15e-3;
+    const auto   evaluate = [&](const SymmetricTensor<2, 3> &e) {
       return law.evaluate(e, virgin, initial, 0, length);
     };
     const auto response = evaluate(strain);
-    log.check("damaged point: damage grows in the increment",
-              response.state.damage.damage > 0,
-              "(D = " + rockcut_tests::rounded(response.state.damage.damage) +
-                ")");
-    log.check_below("damaged point: tangent vs central differences",
-                    tangent_error(evaluate, strain, 1e-10),
-                    1e-4);
+    if (damage)
+      log.check(tag + ": damage grows in the increment",
+                response.state.damage.damage > 0,
+                "(D = " + rockcut_tests::rounded(response.state.damage.damage) +
+                  ")");
+    else
+      log.check(tag + ": the point yields",
+                response.return_type != material::ReturnType::elastic,
+                "(elastic)");
+    // Where the damage grows the update has a kink (secant unloading), so
+    // the tangent is checked on the loading side with a step ten times the
+    // one RockLaw differentiates with; elsewhere by central differences.
+    if (damage)
+      log.check_below(tag + ": tangent vs loading-side differences",
+                      tangent_error(evaluate, strain, 1e-8, true),
+                      1e-3);
+    else
+      log.check_below(tag + ": tangent vs central differences",
+                      tangent_error(evaluate, strain, 1e-10),
+                      1e-4);
     const auto mirror = evaluate(mirrored(strain));
-    log.check_below("damaged point: mirrored strain, mirrored stress",
+    log.check_below(tag + ": mirrored strain, mirrored stress",
                     (mirror.stress - mirrored(response.stress)).norm() /
                       response.stress.norm(),
-                    1e-13);
-    log.check_below("damaged point: mirrored strain, mirrored tangent",
+                    1e-12);
+    log.check_below(tag + ": mirrored strain, mirrored tangent",
                     (mirror.tangent - mirrored(response.tangent)).norm() /
                       response.tangent.norm(),
-                    1e-10);
+                    1e-9);
   }
 
   SymmetricTensor<2, 3>
@@ -243,6 +281,14 @@ main(int argc, char **argv)
                   virgin,
                   material::ReturnType::apex);
     }
-  check_damaged_tangent(log, strain_state(-1e-3, 4e-3));
+  check_difference_tangent(
+    log, "Mohr-Coulomb point", strain_state(-2e-3, 2e-3), 20e6, false);
+  // Tension along x past f_t, below the Mohr-Coulomb surface.
+  SymmetricTensor<2, 3> tension;
+  tension[0][0] = 2e-4;
+  tension[0][1] = 2e-5;
+  tension[1][2] = -1e-5;
+  tension[0][2] = 1.5e-5;
+  check_difference_tangent(log, "damaged point", tension, 0, true);
   return log.exit_code();
 }

@@ -22,6 +22,7 @@ namespace
     p.elasticity.poisson_ratio  = 0.25;
     p.yield.friction_angle      = phi_deg * M_PI / 180;
     p.yield.dilation_angle      = psi_deg * M_PI / 180;
+    p.yield.surface             = material::YieldSurface::drucker_prager;
     p.yield.match               = material::ConeMatch::outer;
     p.yield.strength_input      = cohesion ? material::StrengthInput::cohesion :
                                              material::StrengthInput::ucs;
@@ -38,7 +39,7 @@ namespace
              const double        confinement)
   {
     const auto   parameters = make_parameters(phi_deg, psi_deg, false);
-    const auto   law        = material::make_plasticity_model(parameters);
+    const auto   law        = material::make_drucker_prager(parameters);
     const double E          = parameters.elasticity.youngs_modulus;
     const double H          = 5e9;
     const double tan_beta   = law.cone().tan_beta;
@@ -48,7 +49,10 @@ namespace
     const double s1_yield = (s3 * (3 + 2 * tan_beta) + 3 * d) / (3 - tan_beta);
 
     const auto path =
-      material::TriaxialDriver(law).run(confinement, 0.01, 2000);
+      material::TriaxialDriver(
+        material::RockLaw(
+          std::make_shared<material::DruckerPragerPlasticity>(law)))
+        .run(confinement, 0.01, 2000);
     const std::string tag = "phi " + rockcut_tests::rounded(phi_deg) + " psi " +
                             rockcut_tests::rounded(psi_deg) + " sigma_3 " +
                             rockcut_tests::rounded(confinement / 1e6) + " MPa";
@@ -113,14 +117,18 @@ namespace
   check_mohr_coulomb(rockcut_tests::Log &log, const double phi_deg)
   {
     const auto   parameters = make_parameters(phi_deg, 0, true);
-    const auto   law        = material::make_plasticity_model(parameters);
+    const auto   law        = material::make_drucker_prager(parameters);
     const double phi        = phi_deg * M_PI / 180;
     const double Kp         = (1 + std::sin(phi)) / (1 - std::sin(phi));
     const double sigma_c    = 2 * 15e6 * std::cos(phi) / (1 - std::sin(phi));
     for (const double s3 : {0.0, 10e6, 30e6})
       {
-        const auto   path = material::TriaxialDriver(law).run(s3, 0.01, 4000);
-        unsigned int k    = 0;
+        const auto path =
+          material::TriaxialDriver(
+            material::RockLaw(
+              std::make_shared<material::DruckerPragerPlasticity>(law)))
+            .run(s3, 0.01, 4000);
+        unsigned int k = 0;
         while (path[k].return_type == material::ReturnType::elastic)
           ++k;
         // Linear interpolation to F = 0 between the last elastic and the

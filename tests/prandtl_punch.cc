@@ -1,10 +1,15 @@
 // Prandtl's problem: a smooth rigid flat punch pressed into a weightless
 // plane-strain block (half model, symmetry at x = 0), through rockcut's
 // contact. The limit pressure must be
-//   (2 + pi) c          for von Mises (within 3 %),
-//   c Nc, Nc = 14.83    for Drucker-Prager matched in plane strain to
-//                       Mohr-Coulomb with phi = 20 deg (within 5 %),
-// with Q2 elements, which do not lock under isochoric plastic flow.
+//   (2 + pi) c            for von Mises matched in plane strain (3 %),
+//   c Nc, Nc = 14.83      for the Mohr-Coulomb surface with phi = 20 deg and
+//                         associated flow (5 %),
+//   c Nc + p Nq, Nq = 6.40 for the same with the surcharge p = 3000 psi on
+//                         the free surface (the confining pressure, with the
+//                         geostatic initial stress; 5 %),
+// with Q2 elements, which do not lock under isochoric plastic flow. The
+// contact pressure rockcut reports is the excess over the confining
+// pressure, so the punch pressure is that plus p.
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/simulator.h>
 
@@ -14,11 +19,22 @@ using namespace rockcut;
 
 namespace
 {
-  std::string
-  punch_parameters(const double       phi_deg,
-                   const double       depth_mm,
-                   const unsigned int steps)
+  /** A case: the surface, its angle, cohesion, stiffness and surcharge. */
+  struct Punch
   {
+    std::string  surface;
+    double       phi_deg;
+    double       cohesion;
+    double       youngs_modulus;
+    double       surcharge;
+    double       depth_mm;
+    unsigned int steps;
+  };
+
+  std::string
+  punch_parameters(const Punch &punch)
+  {
+    const auto number = [](const double v) { return std::to_string(v); };
     return R"(
 set Dimension = 2
 subsection Rock sample
@@ -41,27 +57,32 @@ subsection Obstacle
   set Punch height = 1 mm
   set Position x = 0 mm
   set Indentation depth = )" +
-           std::to_string(depth_mm) + R"( mm
+           number(punch.depth_mm) + R"( mm
 end
 subsection Material
   subsection Elasticity
-    set Young's modulus = 1 GPa
+    set Young's modulus = )" +
+           number(punch.youngs_modulus) + R"(
     set Poisson's ratio = 0.3
   end
   subsection Yield
+    set Surface = )" +
+           punch.surface + R"(
     set Friction angle = )" +
-           std::to_string(phi_deg) + R"( deg
+           number(punch.phi_deg) + R"( deg
     set Dilation angle = )" +
-           std::to_string(phi_deg) + R"( deg
+           number(punch.phi_deg) + R"( deg
     set Cone match = plane strain
     set Strength input = cohesion
   end
   subsection Hardening
-    set Table = 0 : 1 MPa
+    set Table = 0 : )" +
+           number(punch.cohesion) + R"(
   end
 end
 subsection Boundary conditions
-  set Confining pressure = 0
+  set Confining pressure = )" +
+           number(punch.surcharge) + R"(
   set Geostatic initial stress = true
   set Left and right faces = roller
 end
@@ -74,7 +95,7 @@ subsection Discretization
 end
 subsection Loading
   set Indentation steps = )" +
-           std::to_string(steps) + R"(
+           std::to_string(punch.steps) + R"(
 end
 subsection Solver
   set Linear solver = direct
@@ -87,31 +108,33 @@ end
 
   void
   check_punch(rockcut_tests::Log &log,
-              const double        phi_deg,
-              const double        depth_mm,
-              const unsigned int  steps,
+              const Punch        &punch,
               const double        expected,
               const double        tolerance)
   {
-    const RunParameters parameters = read_run_parameters_from_string(
-      punch_parameters(phi_deg, depth_mm, steps));
+    const RunParameters parameters =
+      read_run_parameters_from_string(punch_parameters(punch));
     const solver::RunResult result =
       solver::run_simulation(parameters, MPI_COMM_WORLD, false);
     // Force per unit length on the half punch of half-width b = 1 mm; the
-    // 2D forces are scaled by the width, 1 mm.
+    // 2D forces are scaled by the width, 1 mm; plus the surcharge.
     const double b          = 1e-3;
     const auto  &steps_done = result.steps;
-    const double pressure   = steps_done.back().normal_force / (1e-3 * b);
-    const double previous =
-      steps_done[steps_done.size() - 2].normal_force / (1e-3 * b);
-    const std::string tag = "phi " + rockcut_tests::rounded(phi_deg) + " deg";
-    log.line(
-      tag + ": limit pressure / c = " + rockcut_tests::rounded(pressure / 1e6) +
-      ", closed form " + rockcut_tests::rounded(expected));
+    const auto   pressure   = [&](const unsigned int k) {
+      return steps_done[k].normal_force / (1e-3 * b) + punch.surcharge;
+    };
+    const double      last     = pressure(steps_done.size() - 1);
+    const double      previous = pressure(steps_done.size() - 2);
+    const std::string tag =
+      punch.surface + ", phi " + rockcut_tests::rounded(punch.phi_deg) +
+      " deg, p " + rockcut_tests::rounded(punch.surcharge / 1e6) + " MPa";
+    log.line(tag + ": limit pressure / c = " +
+             rockcut_tests::rounded(last / punch.cohesion) + ", closed form " +
+             rockcut_tests::rounded(expected / punch.cohesion));
     log.check(tag + ": load-displacement curve has flattened (last step < 1 %)",
-              std::abs(pressure - previous) <= 0.01 * pressure);
+              std::abs(last - previous) <= 0.01 * last);
     log.check_relative(tag + ": limit pressure = closed form",
-                       pressure / 1e6,
+                       last,
                        expected,
                        tolerance);
   }
@@ -122,10 +145,19 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
-  check_punch(log, 0, 0.05, 25, 2 + M_PI, 0.03);
+  check_punch(log,
+              {"drucker prager", 0, 1e6, 1e9, 0, 0.05, 25},
+              (2 + M_PI) * 1e6,
+              0.03);
   const double phi = 20 * M_PI / 180;
   const double Nq =
     std::exp(M_PI * std::tan(phi)) * std::pow(std::tan(M_PI / 4 + phi / 2), 2);
-  check_punch(log, 20, 0.2, 40, (Nq - 1) / std::tan(phi), 0.05);
+  const double Nc = (Nq - 1) / std::tan(phi);
+  check_punch(log, {"mohr coulomb", 20, 1e6, 1e9, 0, 0.2, 40}, Nc * 1e6, 0.05);
+  const double p = 3000 * 6894.757293168, c = 10e6;
+  check_punch(log,
+              {"mohr coulomb", 20, c, 20e9, p, 0.2, 40},
+              c * Nc + p * Nq,
+              0.05);
   return log.exit_code();
 }

@@ -1,13 +1,12 @@
 // The two triaxial methods agree on a homogeneous test. A 3D FE cylinder
 // (80 hexahedra, two ranks, frictionless platens, pressure on the mantle)
-// and the material-point driver run the same Drucker-Prager law with a
-// hardening-softening table at 0 MPa and 3000 psi. Without damage the FE
-// solution is homogeneous, so its volume averages of deviatoric stress,
-// lateral and volumetric strain equal the material point's at every step,
-// also on the softening branch. With damage the two agree until damage
-// starts; after that each cell softens over its own length L_e, so the FE
-// averages depart from the point (which uses one length) and the FE
-// specimen still damages.
+// and the material-point driver run the same law at 0 MPa and 3000 psi: a
+// Drucker-Prager cone with a hardening-softening table, and the
+// Mohr-Coulomb surface with its softening of strength, friction and
+// dilatancy. Both soften locally at the point, so the FE solution stays
+// homogeneous and its volume averages of deviatoric stress, lateral and
+// volumetric strain equal the material point's at every step, also on the
+// softening branch.
 #include <rockcut/material/rock_material.h>
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/triaxial/fe_triaxial_test.h>
@@ -22,8 +21,26 @@ using namespace rockcut;
 namespace
 {
   std::string
-  parameters(const bool damage)
+  parameters(const bool mohr_coulomb)
   {
+    // Drucker-Prager with a table that softens past its peak, or
+    // Mohr-Coulomb with the table up to the peak and the softening of
+    // subsection Softening (strength and friction), both local to the
+    // point: a homogeneous specimen stays homogeneous.
+    const std::string yield =
+      mohr_coulomb ?
+        "    set Surface = mohr coulomb\n" :
+        "    set Surface = drucker prager\n    set Cone match = outer\n";
+    const std::string table =
+      mohr_coulomb ?
+        "0 : 60 MPa, 0.002 : 80 MPa, 0.003 : 90 MPa" :
+        "0 : 60 MPa, 0.002 : 80 MPa, 0.003 : 90 MPa, 0.006 : 60 MPa";
+    const std::string softening =
+      mohr_coulomb ? "  subsection Softening\n    set Enable softening = true\n"
+                     "    set Residual friction angle = 30 deg\n"
+                     "    set Softening strain = 0.01\n"
+                     "    set Dilatancy decay strain = 0.005\n  end\n" :
+                     "";
     return std::string(R"(
 set Simulation type = triaxial
 subsection Material
@@ -32,18 +49,16 @@ subsection Material
     set Poisson's ratio = 0.25
   end
   subsection Yield
-    set Friction angle = 35 deg
+)") + yield +
+           R"(    set Friction angle = 35 deg
     set Dilation angle = 15 deg
   end
   subsection Hardening
-    set Table = 0 : 60 MPa, 0.002 : 80 MPa, 0.003 : 90 MPa, 0.006 : 60 MPa
+    set Table = )" +
+           table + R"(
   end
-  subsection Damage
-    set Enable damage   = )") +
-           (damage ? "true" : "false") + R"(
-    set Fracture energy = 2000 J/m^2
-  end
-end
+)" + softening +
+           R"(end
 subsection Solver
   set Linear solver = direct
 end
@@ -117,10 +132,10 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
-  for (const bool damage : {false, true})
+  for (const bool mohr_coulomb : {false, true})
     {
       const RunParameters p =
-        read_run_parameters_from_string(parameters(damage));
+        read_run_parameters_from_string(parameters(mohr_coulomb));
       const auto law = material::make_rock_law(p.material);
       for (const double confinement : p.triaxial.confinements)
         {
@@ -133,36 +148,15 @@ main(int argc, char **argv)
                                         p.triaxial.n_steps,
                                         p.triaxial.characteristic_length);
           const std::string at =
+            std::string(mohr_coulomb ? "Mohr-Coulomb softening" :
+                                       "Drucker-Prager table softening") +
             " at " + rockcut_tests::rounded(confinement / 1e6) + " MPa";
-          log.check("FE curve has every step" + at,
+          log.check(at + ": FE curve has every step",
                     fe.points.size() == point.points.size());
-          if (!damage)
-            {
-              compare(log,
-                      "no damage, whole curve" + at,
-                      fe,
-                      point,
-                      fe.points.size());
-              log.check("the table softens past the peak" + at,
-                        point.points.back().deviatoric_stress <
-                          0.95 * point.peak_deviatoric_stress());
-              continue;
-            }
-          unsigned int undamaged = 0;
-          while (undamaged < fe.points.size() &&
-                 fe.points[undamaged].state.damage.damage == 0)
-            ++undamaged;
-          log.check("damage starts within the test" + at,
-                    undamaged > 1 && undamaged < fe.points.size());
-          compare(log, "damage, up to its start" + at, fe, point, undamaged);
-          log.check("FE specimen damages" + at,
-                    fe.points.back().state.damage.damage > 0.01);
-          // The cells (L_e about 7 mm) soften faster than the 1 mm point.
-          log.check(
-            "after the start the cells' own L_e shows" + at,
-            largest_difference(fe, point, fe.points.size(), [](const auto &p) {
-              return p.deviatoric_stress;
-            }) > 1e-3 * point.peak_deviatoric_stress());
+          compare(log, at + ", whole curve", fe, point, fe.points.size());
+          log.check(at + ": the strength softens past the peak",
+                    point.points.back().deviatoric_stress <
+                      0.95 * point.peak_deviatoric_stress());
         }
     }
   return log.exit_code();

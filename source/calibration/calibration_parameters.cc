@@ -31,8 +31,8 @@ namespace rockcut
         "subsection Material: 'initial strength' (first value of "
         "'Material/Hardening/Table'), 'hardening table' (every later value, "
         "at the table's fixed strains), 'friction angle', 'dilation angle', "
-        "'damage initiation' (Initiation fraction) and 'fracture energy' "
-        "(ductile G_f). No unit.");
+        "'Young's modulus', 'softening strain' and 'ductility pressure' "
+        "(of subsection 'Material/Softening'). No unit.");
       declare_entry(prm,
                     "Fit volumetric strain",
                     "true",

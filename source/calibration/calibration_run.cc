@@ -91,14 +91,15 @@ namespace rockcut
       prm.set("Dilation angle",
               number(material.yield.dilation_angle * 180 / M_PI) + " deg");
       prm.leave_subsection();
-      prm.enter_subsection("Damage");
+      prm.enter_subsection("Softening");
       for (const auto &p : fit.parameters())
-        if (p.field == FitField::damage_initiation)
-          prm.set("Initiation fraction",
-                  number(material.damage.initiation_fraction));
-        else if (p.field == FitField::fracture_energy)
-          prm.set("Fracture energy",
-                  number(material.damage.fracture_energy) + " J/m^2");
+        if (p.field == FitField::softening_strain)
+          prm.set("Softening strain",
+                  number(material.softening.softening_strain));
+        else if (p.field == FitField::ductility_pressure)
+          prm.set("Ductility pressure",
+                  number(material.softening.ductility_pressure * 1e-6) +
+                    " MPa");
       prm.leave_subsection();
       prm.leave_subsection();
       std::ostringstream printed;

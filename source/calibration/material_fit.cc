@@ -38,7 +38,7 @@ namespace rockcut
     fit_parameter_names()
     {
       return "Young's modulus|initial strength|hardening table|friction angle|dilation "
-             "angle|damage initiation|fracture energy";
+             "angle|softening strain|ductility pressure";
     }
 
     MaterialFit::MaterialFit(const material::MaterialParameters &base,
@@ -102,29 +102,30 @@ namespace rockcut
                                             70 * degree,
                                             "deg",
                                             1 / degree));
-          else if (name == "damage initiation" || name == "fracture energy")
+          else if (name == "softening strain" || name == "ductility pressure")
             {
-              require(base.damage.enabled,
+              require(base.softening.enabled,
                       entry,
                       "'" + name +
-                        "' needs damage: set 'Material/Damage/Enable "
-                        "damage = true'");
-              if (name == "damage initiation")
+                        "' needs softening: set 'Material/Softening/Enable "
+                        "softening = true'");
+              if (name == "softening strain")
                 fitted.push_back(make_parameter(name,
-                                                FitField::damage_initiation,
-                                                base.damage.initiation_fraction,
-                                                0.01,
-                                                1.0,
+                                                FitField::softening_strain,
+                                                base.softening.softening_strain,
+                                                1e-4,
+                                                10.0,
                                                 "",
                                                 1));
               else
-                fitted.push_back(make_parameter(name,
-                                                FitField::fracture_energy,
-                                                base.damage.fracture_energy,
-                                                0.1,
-                                                1e7,
-                                                "J/m^2",
-                                                1));
+                fitted.push_back(
+                  make_parameter(name,
+                                 FitField::ductility_pressure,
+                                 base.softening.ductility_pressure,
+                                 0.1e6,
+                                 10e9,
+                                 "MPa",
+                                 mpa));
             }
           else
             throw InputError(entry + ": unknown parameter '" + name +
@@ -168,11 +169,11 @@ namespace rockcut
               case FitField::dilation_angle:
                 m.yield.dilation_angle = v;
                 break;
-              case FitField::damage_initiation:
-                m.damage.initiation_fraction = v;
+              case FitField::softening_strain:
+                m.softening.softening_strain = v;
                 break;
-              case FitField::fracture_energy:
-                m.damage.fracture_energy = v;
+              case FitField::ductility_pressure:
+                m.softening.ductility_pressure = v;
                 break;
             }
         }

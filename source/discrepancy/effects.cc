@@ -168,18 +168,19 @@ namespace rockcut
       };
 
       /**
-       * Post-peak softening: the ductile damage of the base's damage law
-       * (initiation fraction, fracture energy, evolution) switched on with
-       * D_max equal to the parameter.
+       * Post-peak softening: the strength falls past the end of the base's
+       * hardening table by the fraction v (the parameter) of its last value,
+       * over the base's 'Softening/Softening strain', with the friction
+       * kept.
        */
       class PostPeakSoftening : public LibraryEffect
       {
       public:
         PostPeakSoftening()
           : LibraryEffect("post-peak softening",
-                          "damage after the peak degrading the elasticity, "
-                          "up to D_max = the parameter",
-                          effect_parameter("maximum damage", 0.95, 0.02, "", 1))
+                          "the strength falling after the peak by the "
+                          "parameter's fraction of it, the friction kept",
+                          effect_parameter("strength drop", 1.0, 0.02, "", 1))
         {}
         void
         apply(const std::vector<double> &v,
@@ -187,26 +188,29 @@ namespace rockcut
         {
           if (v[0] <= 0)
             return;
-          c.material.damage.enabled    = true;
-          c.material.damage.max_damage = v[0];
+          auto &softening   = c.material.softening;
+          softening.enabled = true;
+          softening.residual_strength =
+            (1 - std::min(v[0], 1.0)) *
+            c.material.hardening.table.back().second;
         }
       };
 
       /**
-       * Confinement-dependent ductility: the damage initiation strain grows
-       * linearly as the triaxiality falls below uniaxial compression's
-       * -1/3: factor 1 + k (-1/3 - eta), the k the parameter.
+       * Confinement-dependent ductility: the softening strain grows with
+       * the mean pressure p as 1 + k p, k the parameter (1/Pa), so that
+       * confined rock softens more slowly.
        */
       class ConfinementDependentDuctility : public LibraryEffect
       {
       public:
         ConfinementDependentDuctility()
-          : LibraryEffect("confinement-dependent ductility",
-                          "damage starting later under confinement: "
-                          "initiation strain times 1 + k (-1/3 - "
-                          "triaxiality)",
-                          effect_parameter("ductility slope", 50, 0.2, "", 1),
-                          {"post-peak softening"})
+          : LibraryEffect(
+              "confinement-dependent ductility",
+              "softening spread over a larger strain under "
+              "confinement: softening strain times 1 + k p",
+              effect_parameter("ductility slope", 1e-6, 1e-9, "1/GPa", 1e9),
+              {"post-peak softening"})
         {}
         void
         apply(const std::vector<double> &v,
@@ -214,8 +218,7 @@ namespace rockcut
         {
           if (v[0] <= 0)
             return;
-          c.material.damage.triaxiality_table = {{-3.0, 1 + v[0] * 8.0 / 3},
-                                                 {-1.0 / 3, 1.0}};
+          c.material.softening.ductility_pressure = 1 / v[0];
         }
       };
 
@@ -254,15 +257,16 @@ namespace rockcut
               "tension cut-off",
               "Rankine tensile failure at f_t = 1/w, w the "
               "parameter",
-              effect_parameter("tensile weakness", 1e-6, 1e-8, "1/MPa", 1e6),
-              {"post-peak softening"})
+              effect_parameter("tensile weakness", 1e-6, 1e-8, "1/MPa", 1e6))
         {}
         void
         apply(const std::vector<double> &v,
               ModelConfiguration        &c) const override
         {
-          if (v[0] > 0)
-            c.material.damage.tensile_strength = 1 / v[0];
+          if (v[0] <= 0)
+            return;
+          c.material.damage.enabled          = true;
+          c.material.damage.tensile_strength = 1 / v[0];
         }
       };
 

@@ -41,19 +41,23 @@ namespace rockcut
       {
         std::ostringstream s;
         s << std::setprecision(17) << m.elasticity.youngs_modulus << ','
-          << m.elasticity.poisson_ratio << ',' << m.yield.friction_angle << ','
-          << m.yield.dilation_angle << ',' << static_cast<int>(m.yield.match)
-          << ',' << static_cast<int>(m.yield.strength_input) << ','
+          << m.elasticity.poisson_ratio << ','
+          << static_cast<int>(m.yield.surface) << ',' << m.yield.friction_angle
+          << ',' << m.yield.dilation_angle << ','
+          << static_cast<int>(m.yield.match) << ','
+          << static_cast<int>(m.yield.strength_input) << ','
           << m.relaxation_time << ",table";
         for (const auto &p : m.hardening.table)
           s << ',' << p.first << ':' << p.second;
+        const auto &f = m.softening;
+        s << ",softening," << f.enabled << ',' << f.residual_strength << ','
+          << f.residual_friction_angle << ',' << f.softening_strain << ','
+          << f.ductility_pressure << ',' << f.dilatancy_decay_strain;
         const auto &d = m.damage;
-        s << ",damage," << d.enabled << ',' << d.initiation_fraction << ','
-          << static_cast<int>(d.evolution) << ',' << d.fracture_energy << ','
-          << d.max_damage << ',' << d.viscosity << ',' << d.tensile_strength
-          << ',' << d.tensile_fracture_energy;
-        for (const auto &p : d.triaxiality_table)
-          s << ',' << p.first << ':' << p.second;
+        s << ",damage," << d.enabled << ',' << d.max_damage << ','
+          << d.viscosity << ',' << d.tensile_strength << ','
+          << d.tensile_fracture_energy << ','
+          << d.tensile_regularisation_length;
         return s.str();
       }
     } // namespace

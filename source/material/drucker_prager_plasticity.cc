@@ -87,19 +87,13 @@ namespace rockcut
         evaluate_inviscid(strain, committed, initial_stress);
       if (eta == 0 || inviscid.return_type == ReturnType::elastic)
         return inviscid;
-      // Duvaut-Lions: blend the trial (elastic) state with the inviscid one.
-      const double                r = time_increment / eta;
-      const double                w = r / (1 + r);
-      const SymmetricTensor<2, 3> trial_stress =
-        initial_stress + elastic.stress(strain - committed.plastic_strain);
-      MaterialResponse viscous = inviscid;
-      viscous.stress           = (1 - w) * trial_stress + w * inviscid.stress;
-      viscous.tangent = (1 - w) * elastic.stiffness() + w * inviscid.tangent;
-      viscous.state.plastic_strain =
-        (1 - w) * committed.plastic_strain + w * inviscid.state.plastic_strain;
-      viscous.state.equivalent_plastic_strain =
-        (1 - w) * committed.equivalent_plastic_strain +
-        w * inviscid.state.equivalent_plastic_strain;
+      MaterialResponse viscous = duvaut_lions_blend(inviscid,
+                                                    strain,
+                                                    initial_stress,
+                                                    elastic,
+                                                    committed,
+                                                    time_increment,
+                                                    eta);
       viscous.yield_stress =
         sigma_c.value(viscous.state.equivalent_plastic_strain);
       // The overstress: the yield function is positive while relaxing.

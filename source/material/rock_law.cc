@@ -4,39 +4,33 @@ namespace rockcut
 {
   namespace material
   {
-    RockLaw::RockLaw(const DruckerPragerPlasticity &plasticity)
-      : plastic(plasticity)
-    {}
-
-    RockLaw::RockLaw(const DruckerPragerPlasticity &plasticity,
-                     const DamageModel             &damage)
-      : plastic(plasticity)
+    RockLaw::RockLaw(std::shared_ptr<const PlasticityModel> plasticity,
+                     const DamageModel                     &damage)
+      : plastic(std::move(plasticity))
       , damage_model(damage)
     {}
 
     MaterialResponse
-    RockLaw::damaged_response(const SymmetricTensor<2, 3> &strain,
-                              const MaterialPointState    &committed,
-                              const SymmetricTensor<2, 3> &initial_stress,
-                              const double                 time_increment,
-                              const double                 element_length) const
+    RockLaw::response(const SymmetricTensor<2, 3> &strain,
+                      const MaterialPointState    &committed,
+                      const SymmetricTensor<2, 3> &initial_stress,
+                      const double                 time_increment,
+                      const double                 element_length) const
     {
-      MaterialResponse response =
-        plastic.evaluate(strain, committed, initial_stress, time_increment);
-      response.state.damage = committed.damage;
+      MaterialResponse result =
+        plastic->evaluate(strain, committed, initial_stress, time_increment);
+      result.state.damage = committed.damage;
       if (!damage_model.enabled())
-        return response;
-      response.state.damage =
-        damage_model.update(committed.damage,
-                            response.stress,
-                            response.state.plastic_strain,
-                            response.state.equivalent_plastic_strain,
-                            element_length,
-                            time_increment);
-      const double intact = 1 - response.state.damage.damage;
-      response.stress *= intact;
-      response.tangent *= intact;
-      return response;
+        return result;
+      result.state.damage = damage_model.update(committed.damage,
+                                                result.stress,
+                                                result.state.plastic_strain -
+                                                  committed.plastic_strain,
+                                                element_length,
+                                                time_increment);
+      result.stress =
+        DamageModel::degrade(result.stress, result.state.damage.damage);
+      return result;
     }
 
     MaterialResponse
@@ -46,19 +40,21 @@ namespace rockcut
                       const double                 time_increment,
                       const double                 element_length) const
     {
-      MaterialResponse response = damaged_response(
+      MaterialResponse result = response(
         strain, committed, initial_stress, time_increment, element_length);
-      // Differentiate the whole update wherever damage has started, so that
-      // the tangent does not switch form from one iterate to the next.
-      if (damage_model.enabled() &&
-          (response.state.damage.initiated || response.state.damage.damage > 0))
-        response.tangent = damaged_tangent(strain,
-                                           committed,
-                                           initial_stress,
-                                           time_increment,
-                                           element_length,
-                                           response.stress);
-      return response;
+      const bool yields_without_tangent =
+        !plastic->has_consistent_tangent() &&
+        result.return_type != ReturnType::elastic;
+      // Differentiate the whole update wherever damage acts, so that the
+      // tangent does not switch form from one iterate to the next.
+      if (yields_without_tangent || result.state.damage.damage > 0)
+        result.tangent = difference_tangent(strain,
+                                            committed,
+                                            initial_stress,
+                                            time_increment,
+                                            element_length,
+                                            result.stress);
+      return result;
     }
 
     MaterialResponse
@@ -68,27 +64,25 @@ namespace rockcut
                              const double                 time_increment,
                              const double                 element_length) const
     {
-      MaterialResponse response = damaged_response(
+      MaterialResponse result = response(
         strain, committed, initial_stress, time_increment, element_length);
-      response.tangent = 0;
-      return response;
+      result.tangent = 0;
+      return result;
     }
 
     SymmetricTensor<4, 3>
-    RockLaw::damaged_tangent(const SymmetricTensor<2, 3> &strain,
-                             const MaterialPointState    &committed,
-                             const SymmetricTensor<2, 3> &initial_stress,
-                             const double                 time_increment,
-                             const double                 element_length,
-                             const SymmetricTensor<2, 3> &stress) const
+    RockLaw::difference_tangent(const SymmetricTensor<2, 3> &strain,
+                                const MaterialPointState    &committed,
+                                const SymmetricTensor<2, 3> &initial_stress,
+                                const double                 time_increment,
+                                const double                 element_length,
+                                const SymmetricTensor<2, 3> &stress) const
     {
-      // One-sided differences of the whole update (plastic return and
-      // damage) in each independent strain component, each taken in the
-      // direction of the component's sign. A mirror image of the point
-      // (which flips the signs of the shear components across the mirror)
-      // then gets the mirror image of this tangent, so Newton keeps a
-      // symmetric problem's iterates symmetric: forward differences
-      // everywhere differ between mirrored points by O(h).
+      // One-sided differences in each independent strain component, each
+      // taken in the direction of the component's sign: a mirror image of
+      // the point (which flips the signs of the shear components across
+      // the mirror) then gets the mirror image of this tangent, so Newton
+      // keeps a symmetric problem's iterates symmetric.
       const double          h_size = 1e-9 + 1e-7 * strain.norm();
       SymmetricTensor<4, 3> tangent;
       for (unsigned int k = 0; k < 3; ++k)
@@ -98,11 +92,11 @@ namespace rockcut
             SymmetricTensor<2, 3> perturbed = strain;
             perturbed[k][l] += h;
             const SymmetricTensor<2, 3> perturbed_stress =
-              damaged_response(perturbed,
-                               committed,
-                               initial_stress,
-                               time_increment,
-                               element_length)
+              response(perturbed,
+                       committed,
+                       initial_stress,
+                       time_increment,
+                       element_length)
                 .stress;
             // A symmetric perturbation of an off-diagonal component moves
             // eps_kl and eps_lk together.

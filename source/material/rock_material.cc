@@ -3,6 +3,8 @@
 #include <rockcut/parameters/input_error.h>
 #include <rockcut/parameters/units.h>
 
+#include <cmath>
+
 namespace rockcut
 {
   namespace material
@@ -22,12 +24,13 @@ namespace rockcut
                     "2680",
                     units::QuantityPattern(
                       units::Quantity::density, 100, 30000, false, false),
-                    "Mass density of the rock (used by the explicit "
-                    "solver and reported). Unit: kg/m^3 (also g/cm^3; a "
-                    "bare number is kg/m^3).");
+                    "Mass density of the rock (the inertia of explicit "
+                    "runs; reported). Unit: kg/m^3 (also g/cm^3; a bare "
+                    "number is kg/m^3).");
       ElasticityParameters::declare(prm);
       YieldParameters::declare(prm);
       HardeningParameters::declare(prm);
+      SofteningParameters::declare(prm);
       DamageParameters::declare(prm);
       prm.enter_subsection("Viscosity");
       declare_entry(
@@ -56,24 +59,72 @@ namespace rockcut
       elasticity.parse(prm);
       yield.parse(prm);
       hardening.parse(prm);
+      softening.parse(prm);
       damage.parse(prm);
       prm.enter_subsection("Viscosity");
       relaxation_time = prm.get_double("Relaxation time");
       prm.leave_subsection();
       prm.leave_subsection();
 
-      // A softening branch must not be so steep that a material point snaps
-      // back: the consistency condition needs 3G + k_beta k_psi H > 0.
+      check_consistency();
+    }
+
+    void
+    MaterialParameters::check_consistency() const
+    {
       const IsotropicElasticity elastic(elasticity);
-      const DruckerPragerCone cone = DruckerPragerCone::from_parameters(yield);
-      const double min_slope = HardeningTable(hardening.table).minimum_slope() *
-                               cone.strength_to_sigma_c;
-      const double limit =
-        -(3 * elastic.shear_modulus() +
-          elastic.bulk_modulus() * cone.tan_beta * cone.tan_psi) /
-        ((1 - cone.tan_beta / 3) * (1 - cone.tan_psi / 3));
+      const double              G = elastic.shear_modulus();
+      const double              K = elastic.bulk_modulus();
+      if (yield.surface == YieldSurface::drucker_prager)
+        {
+          require(!softening.enabled,
+                  "Material/Softening/Enable softening",
+                  "softening needs 'Material/Yield/Surface = mohr coulomb'");
+          // The consistency condition needs 3G + k_beta k_psi H > 0.
+          const DruckerPragerCone cone =
+            DruckerPragerCone::from_parameters(yield);
+          const double min_slope =
+            HardeningTable(hardening.table).minimum_slope() *
+            cone.strength_to_sigma_c;
+          const double limit =
+            -(3 * G + K * cone.tan_beta * cone.tan_psi) /
+            ((1 - cone.tan_beta / 3) * (1 - cone.tan_psi / 3));
+          require(min_slope > limit,
+                  "Material/Hardening/Table",
+                  "the steepest softening slope (" +
+                    units::format_quantity(min_slope,
+                                           units::Quantity::pressure) +
+                    " per unit plastic strain) makes the return mapping snap "
+                    "back (the limit is " +
+                    units::format_quantity(limit, units::Quantity::pressure) +
+                    "); spread the softening over a larger strain");
+          return;
+        }
+      const StrengthModel strength = make_strength_model(*this);
+      require(softening.residual_friction_angle <= yield.friction_angle + 1e-14,
+              "Material/Softening/Residual friction angle",
+              "the residual friction angle may not exceed the peak "
+              "'Material/Yield/Friction angle'");
+      require(!softening.enabled ||
+                strength.residual_sigma_c() <=
+                  strength.table().data().back().second * (1 + 1e-12),
+              "Material/Softening/Residual strength",
+              "the residual strength may not exceed the table's last value");
+      // The main plane's consistency condition needs
+      // 4G + 4 sin(phi) sin(psi) (K + G/3) + (1 - sin phi)(1 - sin psi) H > 0.
+      const double s_phi     = std::sin(yield.friction_angle);
+      const double s_psi     = std::sin(yield.dilation_angle);
+      double       min_slope = strength.table().minimum_slope();
+      if (softening.enabled)
+        min_slope = std::min(min_slope,
+                             (strength.residual_sigma_c() -
+                              strength.table().data().back().second) /
+                               softening.softening_strain);
+      const double limit = -(4 * G + 4 * s_phi * s_psi * (K + G / 3)) /
+                           ((1 - s_phi) * (1 - s_psi));
       require(min_slope > limit,
-              "Material/Hardening/Table",
+              softening.enabled ? "Material/Softening/Softening strain" :
+                                  "Material/Hardening/Table",
               "the steepest softening slope (" +
                 units::format_quantity(min_slope, units::Quantity::pressure) +
                 " per unit plastic strain) makes the return mapping snap back "
@@ -83,7 +134,7 @@ namespace rockcut
     }
 
     DruckerPragerPlasticity
-    make_plasticity_model(const MaterialParameters &parameters)
+    make_drucker_prager(const MaterialParameters &parameters)
     {
       const DruckerPragerCone cone =
         DruckerPragerCone::from_parameters(parameters.yield);
@@ -94,17 +145,48 @@ namespace rockcut
                                      parameters.relaxation_time);
     }
 
+    StrengthModel
+    make_strength_model(const MaterialParameters &parameters)
+    {
+      const auto  &yield          = parameters.yield;
+      const auto  &softening      = parameters.softening;
+      const double residual_angle = softening.residual_friction_angle >= 0 ?
+                                      softening.residual_friction_angle :
+                                      yield.friction_angle;
+      const bool   cohesion = yield.strength_input == StrengthInput::cohesion;
+      const double to_sigma_c =
+        cohesion ? mohr_coulomb_sigma_c_per_cohesion(yield.friction_angle) : 1;
+      const double residual_to_sigma_c =
+        cohesion ? mohr_coulomb_sigma_c_per_cohesion(residual_angle) : 1;
+      return StrengthModel(
+        HardeningTable(parameters.hardening.table).scaled(to_sigma_c),
+        yield.friction_angle,
+        yield.dilation_angle,
+        softening.residual_strength * residual_to_sigma_c,
+        softening);
+    }
+
+    std::shared_ptr<const PlasticityModel>
+    make_plasticity_model(const MaterialParameters &parameters)
+    {
+      if (parameters.yield.surface == YieldSurface::drucker_prager)
+        return std::make_shared<DruckerPragerPlasticity>(
+          make_drucker_prager(parameters));
+      return std::make_shared<MohrCoulombPlasticity>(
+        IsotropicElasticity(parameters.elasticity),
+        make_strength_model(parameters),
+        parameters.relaxation_time);
+    }
+
     RockLaw
     make_rock_law(const MaterialParameters &parameters)
     {
-      const DruckerPragerPlasticity plasticity =
-        make_plasticity_model(parameters);
+      const auto plasticity = make_plasticity_model(parameters);
       if (!parameters.damage.enabled)
         return RockLaw(plasticity);
       return RockLaw(plasticity,
                      DamageModel(parameters.damage,
-                                 plasticity.hardening(),
-                                 plasticity.elasticity().youngs_modulus()));
+                                 plasticity->elasticity().youngs_modulus()));
     }
   } // namespace material
 } // namespace rockcut

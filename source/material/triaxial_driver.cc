@@ -91,9 +91,12 @@ namespace rockcut
                   "axial strain " +
                   std::to_string(target) + " and confinement " +
                   std::to_string(confinement / 1e6) +
-                  " MPa even in 1024 substeps (snap-back: reduce 'Triaxial "
-                  "test/Characteristic length' or raise the fracture "
-                  "energy)");
+                  " MPa even in 1024 substeps: the point snaps back (its "
+                  "strength falls faster than it unloads elastically); end "
+                  "the test earlier ('Triaxial test/Maximum axial strain') "
+                  "or spread the softening ('Material/Softening/Softening "
+                  "strain', a larger 'Characteristic length' for a crack "
+                  "band)");
               SymmetricTensor<2, 3> trial_strain    = strain;
               MaterialPointState    trial_committed = committed;
               bool                  ok              = true;

@@ -39,14 +39,24 @@ namespace rockcut
       prm.enter_subsection("Yield");
       declare_entry(
         prm,
+        "Surface",
+        "mohr coulomb",
+        Patterns::Selection("mohr coulomb|drucker prager"),
+        "'mohr coulomb': the Mohr-Coulomb pyramid itself, returned in "
+        "principal stresses (exact in triaxial compression and in plane "
+        "strain alike, and the one surface that takes 'Softening'). 'drucker "
+        "prager': a cone matched to Mohr-Coulomb by 'Cone match' (with "
+        "'Friction angle = 0' von Mises). No unit.");
+      declare_entry(
+        prm,
         "Friction angle",
         "35 deg",
         units::QuantityPattern(
           units::Quantity::angle, 0, 70 * M_PI / 180, false, false),
-        "Internal friction angle phi of the Mohr-Coulomb envelope the "
-        "Drucker-Prager cone is matched to (with 'Cone match = none' it is the "
-        "Drucker-Prager angle beta itself). 0 gives von Mises. Unit: angle "
-        "(deg, rad; a bare number is deg).");
+        "Internal friction angle phi of the Mohr-Coulomb envelope (the peak "
+        "angle where the rock softens); for a Drucker-Prager cone the angle "
+        "it is matched to (with 'Cone match = none' the Drucker-Prager angle "
+        "beta itself). Unit: angle (deg, rad; a bare number is deg).");
       declare_entry(
         prm,
         "Dilation angle",
@@ -62,7 +72,7 @@ namespace rockcut
         "Cone match",
         "outer",
         Patterns::Selection(cone_match_names),
-        "How the Drucker-Prager cone is matched to Mohr-Coulomb: 'outer' "
+        "Drucker-Prager only: how the cone is matched to Mohr-Coulomb: 'outer' "
         "(triaxial compression, tan beta = 6 sin phi/(3 - sin phi)), 'inner' "
         "(triaxial extension, 6 sin phi/(3 + sin phi)), 'plane strain' "
         "(associated flow, sqrt3 sin phi/sqrt(1 + sin^2 phi/3)), 'plane "
@@ -76,7 +86,8 @@ namespace rockcut
         "What the strength column of 'Hardening/Table' is: 'UCS', the "
         "uniaxial compressive yield stress sigma_c of the cone, or "
         "'cohesion', the Mohr-Coulomb cohesion c, turned into sigma_c "
-        "through the cone match (not allowed with 'Cone match = none').");
+        "= 2 c cos(phi)/(1 - sin(phi)) (Mohr-Coulomb) or through the cone "
+        "match (Drucker-Prager; not allowed with 'Cone match = none').");
       prm.leave_subsection();
     }
 
@@ -84,6 +95,9 @@ namespace rockcut
     YieldParameters::parse(ParameterHandler &prm)
     {
       prm.enter_subsection("Yield");
+      surface             = prm.get("Surface") == "mohr coulomb" ?
+                              YieldSurface::mohr_coulomb :
+                              YieldSurface::drucker_prager;
       friction_angle      = units::parse_quantity(prm.get("Friction angle"),
                                              units::Quantity::angle);
       dilation_angle      = units::parse_quantity(prm.get("Dilation angle"),
@@ -107,11 +121,18 @@ namespace rockcut
                 ") may not exceed the friction angle (" +
                 units::format_quantity(friction_angle, units::Quantity::angle) +
                 "); lower it or raise 'Friction angle'");
-      require(!(match == ConeMatch::none &&
+      require(!(surface == YieldSurface::drucker_prager &&
+                match == ConeMatch::none &&
                 strength_input == StrengthInput::cohesion),
               "Material/Yield/Strength input",
               "'cohesion' needs a Mohr-Coulomb match; with 'Cone match = "
               "none' give the strength as 'UCS'");
+    }
+
+    double
+    mohr_coulomb_sigma_c_per_cohesion(const double angle)
+    {
+      return 2 * std::cos(angle) / (1 - std::sin(angle));
     }
 
     std::pair<double, double>

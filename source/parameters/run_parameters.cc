@@ -148,10 +148,11 @@ namespace rockcut
             "a build-up is modelled in 2D only; set 'Dimension = 2' or "
             "'Build-up thickness = 0'");
     require(!erosion.enabled || material.damage.enabled ||
-              erosion.erosion_strain > 0,
+              erosion.distortion_limit > 0,
             "Erosion/Enable erosion",
-            "nothing can fail: set 'Material/Damage/Enable damage = true' or "
-            "a positive 'Erosion/Erosion plastic strain'");
+            "nothing can fail: set 'Material/Damage/Enable damage = true' "
+            "with a tensile strength or a positive 'Erosion/Distortion "
+            "limit'");
     if (simulation_type == SimulationType::calibration)
       {
         // Fail at parse time (and in --validate) on what the fit would

@@ -23,33 +23,47 @@ namespace rockcut
       , groove_band(groove_band)
     {}
 
+    FailureMode
+    point_failure(const material::MaterialPointState &state,
+                  const ErosionParameters            &parameters,
+                  const double                        max_damage)
+    {
+      // The damage that scales the stress decides (with a viscosity it only
+      // approaches the cap, hence the relative margin).
+      if (state.damage.damage >= max_damage * (1 - 1e-6) &&
+          state.damage.effective_major_stress >= 0)
+        return FailureMode::crack;
+      if (parameters.distortion_limit > 0 &&
+          state.equivalent_plastic_strain >= parameters.distortion_limit)
+        return FailureMode::distortion;
+      return FailureMode::none;
+    }
+
     template <int dim>
-    bool
+    FailureMode
     Erosion<dim>::has_failed(
       const typename Triangulation<dim>::active_cell_iterator &cell) const
     {
       if (parameters.groove_band_only &&
           !groove_band.point_inside(cell->center()))
-        return false;
+        return FailureMode::none;
       const auto   history = model.history(cell);
-      unsigned int damaged = 0;
+      unsigned int cracked = 0, distorted = 0;
       for (const auto &point : history)
         {
-          const auto &state = point->committed;
-          if (parameters.erosion_strain > 0 &&
-              state.equivalent_plastic_strain >= parameters.erosion_strain)
-            return true;
-          // The rate-independent damage decides: with viscous regularisation
-          // the applied damage only approaches D_max.
-          const double inviscid =
-            state.damage.rate_independent_damage(max_damage);
-          if (std::max(state.damage.damage, inviscid) >=
-              max_damage * (1 - 1e-12))
-            ++damaged;
+          const FailureMode mode =
+            point_failure(point->committed, parameters, max_damage);
+          cracked += mode == FailureMode::crack;
+          distorted += mode == FailureMode::distortion;
         }
-      return parameters.criterion == FailureCriterion::any_point ?
-               damaged > 0 :
-               damaged == history.size();
+      const unsigned int needed =
+        parameters.criterion == FailureCriterion::any_point ? 1 :
+                                                              history.size();
+      if (cracked >= needed)
+        return FailureMode::crack;
+      if (cracked + distorted >= needed)
+        return FailureMode::distortion;
+      return FailureMode::none;
     }
 
     namespace
@@ -200,18 +214,22 @@ namespace rockcut
       ErosionReport report;
       if (!parameters.enabled)
         return report;
-      unsigned int failed = 0;
+      unsigned int failed = 0, distorted = 0;
       double       volume = 0;
       for (const auto &cell : model.triangulation->active_cell_iterators())
-        if (cell->is_locally_owned() && !model.is_eroded(cell) &&
-            has_failed(cell))
+        if (cell->is_locally_owned() && !model.is_eroded(cell))
           {
+            const FailureMode mode = has_failed(cell);
+            if (mode == FailureMode::none)
+              continue;
             model.eroded[cell->active_cell_index()] = 1;
             volume += cell->measure();
             ++failed;
+            distorted += mode == FailureMode::distortion;
           }
-      report.failed_cells  = Utilities::MPI::sum(failed, model.comm);
-      report.failed_volume = Utilities::MPI::sum(volume, model.comm);
+      report.failed_cells     = Utilities::MPI::sum(failed, model.comm);
+      report.distortion_cells = Utilities::MPI::sum(distorted, model.comm);
+      report.failed_volume    = Utilities::MPI::sum(volume, model.comm);
       if (report.failed_cells == 0)
         return report;
       exchange_flags();

@@ -14,24 +14,32 @@ namespace rockcut
                     "false",
                     Patterns::Bool(),
                     "Whether failed cells are removed (element erosion). A "
-                    "removed cell stays in the mesh without stiffness, load "
-                    "or mass; the faces it exposes become contact candidates "
-                    "and carry the confining pressure. No unit.");
+                    "cell fails by what frees material, never by "
+                    "compressive damage: an open tensile crack (the tensile "
+                    "damage at 'Material/Damage/Maximum damage' with the "
+                    "major principal effective stress >= 0), a loose "
+                    "fragment, or the distortion limit. A removed cell stays "
+                    "in the mesh without stiffness, load or mass; the faces "
+                    "it exposes become contact candidates and carry the "
+                    "confining pressure. No unit.");
       declare_entry(prm,
                     "Failure criterion",
                     "any point",
                     Patterns::Selection("any point|all points"),
-                    "A cell fails when the damage reaches 'Material/Damage/"
-                    "Maximum damage' at any one of its integration points or "
-                    "at all of them (as ABAQUS' element deletion offers). No "
-                    "unit.");
+                    "A cell fails when one of its integration points fails "
+                    "(open crack or distortion limit) or when all of them "
+                    "do (as ABAQUS' element deletion offers). No unit.");
       declare_entry(prm,
-                    "Erosion plastic strain",
+                    "Distortion limit",
                     "0",
                     Patterns::Double(0, 1e3),
-                    "A cell also fails when the equivalent plastic strain "
-                    "at one of its integration points exceeds this value. 0: "
-                    "not used. Dimensionless.");
+                    "A cell is removed when the equivalent plastic strain at "
+                    "an integration point reaches this value: a mesh "
+                    "control for cells too distorted to compute (explicit "
+                    "codes use 0.5-2), not a material failure; crushed rock "
+                    "below it stays and carries load. Such removals are "
+                    "counted apart in forces.csv and summary.json. 0: not "
+                    "used. Dimensionless.");
       declare_entry(prm,
                     "Erodible region",
                     "groove band",
@@ -80,7 +88,7 @@ namespace rockcut
       criterion          = prm.get("Failure criterion") == "any point" ?
                              FailureCriterion::any_point :
                              FailureCriterion::all_points;
-      erosion_strain     = prm.get_double("Erosion plastic strain");
+      distortion_limit   = prm.get_double("Distortion limit");
       remove_fragments   = prm.get_bool("Remove fragments");
       groove_band_only   = prm.get("Erodible region") == "groove band";
       max_passes         = prm.get_integer("Maximum passes per step");

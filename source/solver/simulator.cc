@@ -390,7 +390,8 @@ namespace rockcut
               return true;
             if (!p.output.test_output || removed.fragment_cells > 0)
               pcout << "    erosion pass " << pass + 1 << ": "
-                    << removed.failed_cells << " failed cells, "
+                    << removed.failed_cells << " failed cells ("
+                    << removed.distortion_cells << " by the distortion limit), "
                     << removed.fragment_cells
                     << " cells of loose fragments removed ("
                     << removed.fragment_volume << (dim == 2 ? " m^2" : " m^3")

@@ -25,9 +25,9 @@ namespace rockcut
       /** Dilation angle (never above the friction angle). */
       dilation_angle,
       /** Damage initiation fraction between yield and ultimate stress. */
-      damage_initiation,
+      softening_strain,
       /** Fracture energy G_f of the ductile damage. */
-      fracture_energy
+      ductility_pressure
     };
 
     /** One fitted parameter. */
@@ -53,7 +53,7 @@ namespace rockcut
      * Maps a vector of parameter values onto a base material description.
      * The names accepted are "initial strength", "hardening table" (every
      * table value after the first), "friction angle", "dilation angle",
-     * "damage initiation" and "fracture energy".
+     * "softening strain" and "ductility pressure".
      */
     class MaterialFit
     {

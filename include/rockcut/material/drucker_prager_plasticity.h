@@ -5,9 +5,9 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
-#include <rockcut/material/damage.h>
 #include <rockcut/material/elasticity.h>
 #include <rockcut/material/hardening_table.h>
+#include <rockcut/material/plasticity_model.h>
 #include <rockcut/material/yield_surface.h>
 
 namespace rockcut
@@ -15,47 +15,6 @@ namespace rockcut
   namespace material
   {
     using namespace dealii;
-
-    /** The history stored at a quadrature point. */
-    struct MaterialPointState
-    {
-      /** Plastic strain tensor (3D, also in plane strain). */
-      SymmetricTensor<2, 3> plastic_strain;
-      /**
-       * Equivalent plastic strain: (1 - tan(psi)/3) times the integral of
-       * sqrt(2/3) |dev d(plastic strain)|, which is the axial plastic strain
-       * in uniaxial compression (the ABAQUS hardening variable).
-       */
-      double equivalent_plastic_strain = 0;
-      /** The damage variables (untouched by the plasticity itself). */
-      DamageState damage;
-    };
-
-    /** Which branch of the return mapping produced a stress. */
-    enum class ReturnType
-    {
-      elastic,
-      cone,
-      apex
-    };
-
-    /** Stress, tangent and updated history of one material evaluation. */
-    struct MaterialResponse
-    {
-      /** Total Cauchy stress (tension positive), including initial stress. */
-      SymmetricTensor<2, 3> stress;
-      /** Consistent tangent d stress / d strain (major symmetry only for
-       * associated flow). */
-      SymmetricTensor<4, 3> tangent;
-      /** The history after this increment. */
-      MaterialPointState state;
-      /** The branch taken. */
-      ReturnType return_type = ReturnType::elastic;
-      /** The yield function at the returned stress (0 on the cone), in Pa. */
-      double yield_function = 0;
-      /** The current compressive yield stress sigma_c in Pa. */
-      double yield_stress = 0;
-    };
 
     /**
      * Drucker-Prager plasticity with isotropic tabular hardening of sigma_c.
@@ -66,7 +25,7 @@ namespace rockcut
      * apex, the deviatoric plastic strain taking the whole trial deviator
      * and the volumetric plastic strain closing the pressure gap.
      */
-    class DruckerPragerPlasticity
+    class DruckerPragerPlasticity : public PlasticityModel
     {
     public:
       /**
@@ -93,7 +52,21 @@ namespace rockcut
       evaluate(const SymmetricTensor<2, 3> &strain,
                const MaterialPointState    &committed,
                const SymmetricTensor<2, 3> &initial_stress,
-               const double                 time_increment = 0) const;
+               const double                 time_increment = 0) const override;
+
+      /** The return mapping's tangent is consistent. */
+      bool
+      has_consistent_tangent() const override
+      {
+        return true;
+      }
+
+      /** sigma_c of the hardening table at the state's plastic strain. */
+      double
+      compressive_strength(const MaterialPointState &state) const override
+      {
+        return sigma_c.value(state.equivalent_plastic_strain);
+      }
 
       /** The relaxation time eta in s (0: rate independent). */
       double
@@ -109,7 +82,7 @@ namespace rockcut
 
       /** The elasticity. */
       const IsotropicElasticity &
-      elasticity() const
+      elasticity() const override
       {
         return elastic;
       }
@@ -172,20 +145,6 @@ namespace rockcut
       double              eta;
     };
 
-    /** p = -tr(sigma)/3 (compression positive). */
-    inline double
-    mean_pressure(const SymmetricTensor<2, 3> &stress)
-    {
-      return -trace(stress) / 3.0;
-    }
-
-    /** q = sqrt(3/2 s:s). */
-    inline double
-    von_mises_stress(const SymmetricTensor<2, 3> &stress)
-    {
-      const SymmetricTensor<2, 3> s = deviator(stress);
-      return std::sqrt(1.5 * (s * s));
-    }
   } // namespace material
 } // namespace rockcut
 

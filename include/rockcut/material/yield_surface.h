@@ -12,6 +12,15 @@ namespace rockcut
   {
     using namespace dealii;
 
+    /** The yield surface of the rock. */
+    enum class YieldSurface
+    {
+      /** The Mohr-Coulomb pyramid itself (principal-stress return). */
+      mohr_coulomb,
+      /** A Drucker-Prager cone matched to Mohr-Coulomb. */
+      drucker_prager
+    };
+
     /** How a Drucker-Prager cone is fitted to a Mohr-Coulomb envelope. */
     enum class ConeMatch
     {
@@ -30,11 +39,13 @@ namespace rockcut
     };
 
     /**
-     * Parameters of subsection "Yield": friction and dilation angles, the
-     * cone match and the meaning of the strength values.
+     * Parameters of subsection "Yield": the surface, friction and dilation
+     * angles, the cone match and the meaning of the strength values.
      */
     struct YieldParameters
     {
+      /** The surface. */
+      YieldSurface surface = YieldSurface::mohr_coulomb;
       /** Friction angle in rad (Mohr-Coulomb phi, or beta for match none). */
       double friction_angle = 0.0;
       /** Dilation angle in rad (Mohr-Coulomb psi, or DP psi for none). */
@@ -85,6 +96,13 @@ namespace rockcut
         return (1 - tan_beta / 3) * sigma_c;
       }
     };
+
+    /**
+     * sigma_c / c of Mohr-Coulomb for the friction angle @p angle (rad):
+     * 2 cos(phi)/(1 - sin(phi)).
+     */
+    double
+    mohr_coulomb_sigma_c_per_cohesion(const double angle);
 
     /**
      * tan(beta) and the factor d/c of a Mohr-Coulomb match for the angle

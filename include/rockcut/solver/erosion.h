@@ -17,8 +17,10 @@ namespace rockcut
     /** What one erosion pass removed (summed over ranks). */
     struct ErosionReport
     {
-      /** Cells that failed by damage or plastic strain. */
+      /** Cells that failed (open cracks plus distortion). */
       unsigned int failed_cells = 0;
+      /** Of these, cells removed by the distortion limit. */
+      unsigned int distortion_cells = 0;
       /** Cells removed because their fragment came loose. */
       unsigned int fragment_cells = 0;
       /** Volume of the failed cells, m^3 (m^2 in 2D). */
@@ -33,6 +35,18 @@ namespace rockcut
         return failed_cells + fragment_cells > 0;
       }
     };
+
+    /**
+     * Why the material point with the committed state @p state fails under
+     * the erosion parameters @p parameters and the damage cap
+     * @p max_damage: an open tensile crack (D >= D_max with the major
+     * principal effective stress >= 0), the distortion limit, or not at
+     * all. Compressive damage never fails a point.
+     */
+    FailureMode
+    point_failure(const material::MaterialPointState &state,
+                  const ErosionParameters            &parameters,
+                  const double                        max_damage);
 
     /**
      * Element erosion in the "keep the cell, drop its contribution" design
@@ -78,8 +92,11 @@ namespace rockcut
         return parameters.enabled;
       }
 
-      /** Whether a locally owned cell has failed by its committed history. */
-      bool
+      /**
+       * Whether a locally owned cell has failed by its committed history,
+       * and how (the distortion limit only when no crack fails it).
+       */
+      FailureMode
       has_failed(
         const typename Triangulation<dim>::active_cell_iterator &cell) const;
 

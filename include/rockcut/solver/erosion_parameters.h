@@ -13,10 +13,21 @@ namespace rockcut
     /** When a cell counts as failed. */
     enum class FailureCriterion
     {
-      /** D_max reached at any one integration point (ABAQUS default). */
+      /** Failure at any one integration point (ABAQUS default). */
       any_point,
-      /** D_max reached at every integration point. */
+      /** Failure at every integration point. */
       all_points
+    };
+
+    /** Why a material point (or a cell) fails. */
+    enum class FailureMode
+    {
+      /** It does not. */
+      none,
+      /** An open tensile crack: D at its cap and sigma_1 >= 0. */
+      crack,
+      /** The distortion limit of the mesh: kappa >= the limit. */
+      distortion
     };
 
     /**
@@ -27,10 +38,14 @@ namespace rockcut
     {
       /** Whether failed cells are removed. */
       bool enabled = false;
-      /** Which integration points must reach D_max. */
+      /** Which integration points must fail. */
       FailureCriterion criterion = FailureCriterion::any_point;
-      /** Equivalent plastic strain that also fails a cell (0: unused). */
-      double erosion_strain = 0;
+      /**
+       * The distortion limit: the equivalent plastic strain at which a
+       * cell is removed as too distorted to compute (0: unused). A mesh
+       * control, not a material failure; such removals are counted apart.
+       */
+      double distortion_limit = 0;
       /** Whether only cells in the groove band may fail. */
       bool groove_band_only = true;
       /** Whether loose fragments are removed. */
