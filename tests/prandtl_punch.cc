@@ -7,7 +7,9 @@
 //   c Nc + p Nq, Nq = 6.40 for the same with the surcharge p = 3000 psi on
 //                         the free surface (the confining pressure, with the
 //                         geostatic initial stress; 5 %),
-// with Q2 elements, which do not lock under isochoric plastic flow. The
+// with Q2 elements, which do not lock under isochoric plastic flow, and
+// (without surcharge) with the cutting meshes' Q1 elements with the mean
+// dilatation (B-bar), which do not lock either. The
 // contact pressure rockcut reports is the excess over the confining
 // pressure, so the punch pressure is that plus p.
 #include <rockcut/parameters/run_parameters.h>
@@ -29,6 +31,11 @@ namespace
     double       surcharge;
     double       depth_mm;
     unsigned int steps;
+    /** Q1 (with or without the mean dilatation) instead of Q2. */
+    bool linear = false;
+    bool b_bar  = false;
+    /** Groove (punch-band) refinement levels. */
+    unsigned int levels = 2;
   };
 
   std::string
@@ -44,7 +51,8 @@ subsection Rock sample
   set Coarse cell size = 0.5 mm
 end
 subsection Mesh refinement
-  set Groove refinement levels = 2
+  set Groove refinement levels = )" +
+           std::to_string(punch.levels) + R"(
   set Band margin = 2.5 mm
   set Band depth margin = 2.5 mm
   set Contact refinement levels = 1
@@ -91,7 +99,10 @@ subsection Contact
   set Friction coefficient = 0
 end
 subsection Discretization
-  set Polynomial degree = 2
+  set Polynomial degree = )" +
+           std::string(punch.linear ? "1" : "2") + R"(
+  set Mean dilatation = )" +
+           std::string(punch.b_bar ? "true" : "false") + R"(
 end
 subsection Loading
   set Indentation steps = )" +
@@ -106,11 +117,9 @@ end
 )";
   }
 
-  void
-  check_punch(rockcut_tests::Log &log,
-              const Punch        &punch,
-              const double        expected,
-              const double        tolerance)
+  /** The limit pressure of a case (its last step): punch force plus p. */
+  double
+  limit_pressure(const Punch &punch, double *previous = nullptr)
   {
     const RunParameters parameters =
       read_run_parameters_from_string(punch_parameters(punch));
@@ -123,11 +132,25 @@ end
     const auto   pressure   = [&](const unsigned int k) {
       return steps_done[k].normal_force / (1e-3 * b) + punch.surcharge;
     };
-    const double      last     = pressure(steps_done.size() - 1);
-    const double      previous = pressure(steps_done.size() - 2);
+    if (previous)
+      *previous = pressure(steps_done.size() - 2);
+    return pressure(steps_done.size() - 1);
+  }
+
+  /** Run a case and check its limit pressure against @p expected. */
+  void
+  check_punch(rockcut_tests::Log &log,
+              const Punch        &punch,
+              const double        expected,
+              const double        tolerance)
+  {
+    double            previous = 0;
+    const double      last     = limit_pressure(punch, &previous);
     const std::string tag =
-      punch.surface + ", phi " + rockcut_tests::rounded(punch.phi_deg) +
-      " deg, p " + rockcut_tests::rounded(punch.surcharge / 1e6) + " MPa";
+      punch.surface +
+      (punch.linear ? (punch.b_bar ? ", Q1 B-bar" : ", Q1") : ", Q2") +
+      ", phi " + rockcut_tests::rounded(punch.phi_deg) + " deg, p " +
+      rockcut_tests::rounded(punch.surcharge / 1e6) + " MPa";
     log.line(tag + ": limit pressure / c = " +
              rockcut_tests::rounded(last / punch.cohesion) + ", closed form " +
              rockcut_tests::rounded(expected / punch.cohesion));
@@ -159,5 +182,20 @@ main(int argc, char **argv)
               {"mohr coulomb", 20, c, 20e9, p, 0.2, 40},
               c * Nc + p * Nq,
               0.05);
+  // The cutting meshes' element, Q1, with the mean dilatation; without
+  // it the same mesh locks (a higher limit load).
+  check_punch(log,
+              {"mohr coulomb", 20, 1e6, 1e9, 0, 0.2, 40, true, true, 3},
+              Nc * 1e6,
+              0.05);
+  const double locked =
+    limit_pressure({"mohr coulomb", 20, 1e6, 1e9, 0, 0.2, 40, true, false});
+  const double unlocked =
+    limit_pressure({"mohr coulomb", 20, 1e6, 1e9, 0, 0.2, 40, true, true});
+  log.line("Q1 limit pressure / c on the coarser mesh: " +
+           rockcut_tests::rounded(locked / 1e6) + " pointwise, " +
+           rockcut_tests::rounded(unlocked / 1e6) + " mean dilatation");
+  log.check("Q1: the mean dilatation lowers the locked limit load",
+            unlocked < locked && unlocked > Nc * 1e6);
   return log.exit_code();
 }

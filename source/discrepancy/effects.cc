@@ -142,7 +142,8 @@ namespace rockcut
 
       /**
        * Strain hardening: the hardening table gains H times the equivalent
-       * plastic strain (up to 0.1, flat beyond as the table is).
+       * plastic strain (up to 0.1, flat beyond as the table is; without
+       * extending the table where the rock softens past its end).
        */
       class StrainHardening : public LibraryEffect
       {
@@ -158,11 +159,15 @@ namespace rockcut
         apply(const std::vector<double> &v,
               ModelConfiguration        &c) const override
         {
+          if (v[0] <= 0)
+            return;
           auto        &table      = c.material.hardening.table;
           const double last_value = table.back().second;
           for (auto &point : table)
             point.second += v[0] * point.first;
-          if (table.back().first < 0.1)
+          // Where the rock softens past the table's end, the end (the
+          // peak) stays where it is.
+          if (table.back().first < 0.1 && !c.material.softening.enabled)
             table.emplace_back(0.1, last_value + v[0] * 0.1);
         }
       };

@@ -57,7 +57,7 @@ namespace rockcut
       const unsigned int                   n_q    = model.quadrature.size();
       const FEValuesExtractors::Vector     u(0);
       std::vector<SymmetricTensor<2, dim>> strains(n_q);
-      std::vector<SymmetricTensor<2, dim>> test_strain(n_dofs);
+      std::vector<SymmetricTensor<2, 3>>   test_strain(n_dofs);
       cell_residual = 0;
       if (cell_matrix)
         *cell_matrix = 0;
@@ -65,55 +65,53 @@ namespace rockcut
         return;
       values.reinit(cell);
       values[u].get_function_symmetric_gradients(displacement, strains);
+      if (mean_dilatation)
+        {
+          std::vector<double> divergences(n_q);
+          values[u].get_function_divergences(displacement, divergences);
+          dilatation.reinit(values, divergences);
+        }
 
       const auto   history = model.history(cell);
       const double element_length =
         std::pow(cell->measure(), 1.0 / dim); // L_e of the damage
+      const SymmetricTensor<2, 3> I = unit_symmetric_tensor<3>();
 
       for (unsigned int q = 0; q < n_q; ++q)
         {
+          SymmetricTensor<2, 3> strain = material::embed_in_3d<dim>(strains[q]);
+          if (mean_dilatation)
+            strain += dilatation.strain_correction(q) * I;
           const material::MaterialResponse response =
-            law.evaluate(material::embed_in_3d<dim>(strains[q]),
+            law.evaluate(strain,
                          history[q]->committed,
                          initial_stress,
                          time_increment,
                          element_length);
-          PointHistory &point = *history[q];
-          point.trial         = response.state;
-          point.stress        = response.stress;
-          point.plastic = response.return_type != material::ReturnType::elastic;
-          point.relative_yield_function =
-            response.yield_function / response.yield_stress;
-          if (point.plastic)
-            ++local_statistics.n_plastic;
-          if (response.return_type == material::ReturnType::apex)
-            ++local_statistics.n_apex;
-          local_statistics.max_relative_yield =
-            std::max(local_statistics.max_relative_yield,
-                     point.relative_yield_function);
+          record_point(*history[q], response);
 
-          const SymmetricTensor<2, dim> stress =
-            material::in_plane_part<dim>(response.stress);
           const double JxW = values.JxW(q);
           for (unsigned int i = 0; i < n_dofs; ++i)
             {
-              test_strain[i] = values[u].symmetric_gradient(i, q);
-              cell_residual(i) += (stress * test_strain[i]) * JxW;
+              test_strain[i] =
+                material::embed_in_3d<dim>(values[u].symmetric_gradient(i, q));
+              if (mean_dilatation)
+                test_strain[i] += dilatation.test_correction(i, q) * I;
+              cell_residual(i) += (response.stress * test_strain[i]) * JxW;
             }
           if (cell_matrix)
             {
               // At the apex the exact tangent loses (almost) all stiffness;
               // a fraction of the elastic stiffness keeps the Newton matrix
               // regular. The residual, and so the solution, is unchanged.
-              const SymmetricTensor<4, dim> tangent =
+              const SymmetricTensor<4, 3> tangent =
                 response.return_type == material::ReturnType::apex ?
-                  material::in_plane_part<dim>(response.tangent +
-                                               apex_stiffness *
-                                                 law.elasticity().stiffness()) :
-                  material::in_plane_part<dim>(response.tangent);
+                  response.tangent +
+                    apex_stiffness * law.elasticity().stiffness() :
+                  response.tangent;
               for (unsigned int i = 0; i < n_dofs; ++i)
                 {
-                  const SymmetricTensor<2, dim> row = test_strain[i] * tangent;
+                  const SymmetricTensor<2, 3> row = test_strain[i] * tangent;
                   for (unsigned int j = 0; j < n_dofs; ++j)
                     (*cell_matrix)(i, j) += (row * test_strain[j]) * JxW;
                 }
@@ -135,6 +133,26 @@ namespace rockcut
                     face[u].value(i, q) * traction * face.JxW(q);
               }
           }
+    }
+
+    template <int dim>
+    void
+    MechanicsAssembler<dim>::record_point(
+      PointHistory                     &point,
+      const material::MaterialResponse &response)
+    {
+      point.trial   = response.state;
+      point.stress  = response.stress;
+      point.plastic = response.return_type != material::ReturnType::elastic;
+      point.relative_yield_function =
+        response.yield_function / response.yield_stress;
+      if (point.plastic)
+        ++local_statistics.n_plastic;
+      if (response.return_type == material::ReturnType::apex)
+        ++local_statistics.n_apex;
+      local_statistics.max_relative_yield =
+        std::max(local_statistics.max_relative_yield,
+                 point.relative_yield_function);
     }
 
     template <int dim>

@@ -125,6 +125,7 @@ namespace rockcut
           , last_update(model.owned, comm)
           , residual(model.owned, model.relevant, comm)
         {
+          assembler.use_mean_dilatation(p.discretization.mean_dilatation);
           contact.active_set =
             contact::ContactActiveSet<dim>(contact.nodes.size(),
                                            p.contact.active_set_factor *

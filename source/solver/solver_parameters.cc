@@ -17,6 +17,15 @@ namespace rockcut
                     "Degree of the continuous Lagrange (Q_k) displacement "
                     "elements. Q2 avoids volumetric locking under "
                     "isochoric plastic flow. No unit.");
+      declare_entry(prm,
+                    "Mean dilatation",
+                    "false",
+                    Patterns::Bool(),
+                    "Whether the volumetric strain at every quadrature "
+                    "point is the cell's mean (the B-bar method of Hughes "
+                    "1980), so that Q1 cells do not lock when the plastic "
+                    "flow turns isochoric (crushed rock at its critical "
+                    "state). No unit.");
       prm.leave_subsection();
     }
 
@@ -25,6 +34,7 @@ namespace rockcut
     {
       prm.enter_subsection("Discretization");
       polynomial_degree = prm.get_integer("Polynomial degree");
+      mean_dilatation   = prm.get_bool("Mean dilatation");
       prm.leave_subsection();
     }
 

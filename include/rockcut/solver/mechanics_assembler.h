@@ -12,6 +12,7 @@
 #include <rockcut/geometry/exposed_surface.h>
 #include <rockcut/material/rock_law.h>
 #include <rockcut/solver/fe_model.h>
+#include <rockcut/solver/mean_dilatation.h>
 
 #include <set>
 #include <unordered_map>
@@ -98,6 +99,16 @@ namespace rockcut
       }
 
       /**
+       * Use the cell's mean volumetric strain at every point (B-bar,
+       * MeanDilatation) or the pointwise one.
+       */
+      void
+      use_mean_dilatation(const bool on)
+      {
+        mean_dilatation = on;
+      }
+
+      /**
        * External nodal forces (dof, N) that the condensed residual and the
        * Newton right-hand side include, e.g. the friction of slipping
        * contact nodes. Each rank gives the loads of the nodes it owns.
@@ -171,8 +182,16 @@ namespace rockcut
       double                        apex_stiffness;
       double                        time_increment = 0;
       FEValues<dim>                 values;
-      FEFaceValues<dim>             face_values;
-      FESubfaceValues<dim>          subface_values;
+      /** Whether the volumetric strain is the cell's mean (B-bar). */
+      bool                 mean_dilatation = false;
+      MeanDilatation<dim>  dilatation;
+      FEFaceValues<dim>    face_values;
+      FESubfaceValues<dim> subface_values;
+
+      /** Store a point's response in its history and the statistics. */
+      void
+      record_point(PointHistory                     &point,
+                   const material::MaterialResponse &response);
 
       /** Face values on a whole face or on one of its subfaces. */
       const FEValuesBase<dim> &

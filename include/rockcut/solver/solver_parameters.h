@@ -18,6 +18,8 @@ namespace rockcut
     {
       /** Polynomial degree of the Lagrange displacement elements. */
       unsigned int polynomial_degree = 1;
+      /** Whether the volumetric strain is each cell's mean (B-bar). */
+      bool mean_dilatation = false;
 
       /** Declare the entries of subsection "Discretization". */
       static void
