@@ -152,6 +152,10 @@ main(int argc, char **argv)
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});
   check_case(log,
+             "chip hold-down not a boolean",
+             "subsection Erosion\n set Chip hold-down = maybe\nend",
+             {"Chip hold-down", "maybe", "allowed"});
+  check_case(log,
              "erosion without damage",
              "subsection Erosion\n set Enable erosion = true\nend",
              {"Erosion/Enable erosion", "Enable damage"});

@@ -4,7 +4,10 @@
 //    ring of failed cells as a loose fragment;
 //  - the faces the removal exposes carry the confining pressure: with the
 //    geostatic initial stress -p I the free residual of the eroded sample
-//    vanishes, while it does not if the exposed faces are left unloaded;
+//    vanishes, while it does not if the exposed faces are left unloaded
+//    (without the chip hold-down: the ring is sealed inside the rock, so
+//    with it the ring's faces carry no pressure, which tests/hold_down
+//    checks);
 //  - the exposed faces' nodes become contact candidates;
 //  - every dof that no surviving cell touches is frozen, and the Newton
 //    matrix has a non-zero diagonal in every owned row: the system stays
@@ -25,14 +28,11 @@ using namespace dealii;
 
 namespace
 {
-  const std::string parameters_text = rockcut_tests::small_sample_2d() + R"(
-subsection Material
-  subsection Damage
-    set Enable damage = true
-  end
-end
+  const std::string parameters_text = rockcut_tests::small_sample_2d() +
+                                      rockcut_tests::damage_and_erosion() +
+                                      R"(
 subsection Erosion
-  set Enable erosion = true
+  set Chip hold-down = false
 end
 )";
 

@@ -58,15 +58,8 @@ subsection Contact
   set Friction linearisation = )" +
                              linearisation + R"(
 end
-subsection Material
-  subsection Elasticity
-    set Young's modulus = 50 GPa
-    set Poisson's ratio = 0.25
-  end
-  subsection Hardening
-    set Table = 0 : 10000 MPa
-  end
-end
+)" + rockcut_tests::elastic_rock() +
+                             R"(
 subsection Loading
   set Indentation steps = 2
   set Cut steps = )" + std::to_string(steps) +
@@ -105,7 +98,7 @@ main(int argc, char **argv)
         log.check(tag + ": no node sticks", last.stick_nodes == 0);
         if (linearisation == "consistent")
           {
-            const auto &fixed_point = drag(mu, 20, 4).steps.back();
+            const auto fixed_point = drag(mu, 20, 4).steps.back();
             log.check_relative(tag + ": Fn as with the fixed point",
                                last.normal_force,
                                fixed_point.normal_force,
@@ -127,7 +120,7 @@ main(int argc, char **argv)
                      2,
                      0.02);
 
-  const auto &frictionless = drag(0, 20, 2).steps.back();
+  const auto frictionless = drag(0, 20, 2).steps.back();
   log.check_below("mu = 0: no tangential force",
                   std::abs(frictionless.cutting_force),
                   1e-8 * frictionless.normal_force);

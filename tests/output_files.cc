@@ -124,6 +124,8 @@ main(int argc, char **argv)
                             "equivalent_plastic_strain",
                             "contact_pressure",
                             "active_set",
+                            "eroded",
+                            "vented",
                             "mpi_rank"})
     log.check(std::string("PVTU has field ") + field,
               pvtu.find(field) != std::string::npos);

@@ -165,6 +165,42 @@ subsection Cutter
 end
 )";
   }
+
+  /**
+   * An elastic rock for the contact and erosion tests: E = 50 GPa, nu =
+   * 0.25 and a yield stress of 10 GPa that no test reaches.
+   */
+  inline std::string
+  elastic_rock()
+  {
+    return R"(
+subsection Material
+  subsection Elasticity
+    set Young's modulus = 50 GPa
+    set Poisson's ratio = 0.25
+  end
+  subsection Hardening
+    set Table = 0 : 10000 MPa
+  end
+end
+)";
+  }
+
+  /** Damage and element erosion switched on (their default settings). */
+  inline std::string
+  damage_and_erosion()
+  {
+    return R"(
+subsection Material
+  subsection Damage
+    set Enable damage = true
+  end
+end
+subsection Erosion
+  set Enable erosion = true
+end
+)";
+  }
 } // namespace rockcut_tests
 
 #endif

@@ -17,6 +17,13 @@ namespace rockcut
       eroded = flags;
     }
 
+    template <int dim>
+    void
+    ExposedSurface<dim>::set_vented_flags(const std::vector<char> *flags)
+    {
+      vented = flags;
+    }
+
     template class ExposedSurface<2>;
     template class ExposedSurface<3>;
   } // namespace geometry

@@ -47,6 +47,7 @@ namespace rockcut
     geometry::ObstacleParameters::declare(prm);
     material::MaterialParameters::declare(prm);
     solver::ErosionParameters::declare(prm);
+    solver::HoldDownParameters::declare(prm);
     solver::BoundaryParameters::declare(prm);
     contact::ContactParameters::declare(prm);
     solver::DiscretizationParameters::declare(prm);
@@ -80,6 +81,7 @@ namespace rockcut
     obstacle.parse(prm);
     material.parse(prm);
     erosion.parse(prm);
+    hold_down.parse(prm);
     boundary.parse(prm);
     contact.parse(prm);
     discretization.parse(prm);

@@ -30,8 +30,9 @@ namespace rockcut
       cell_averages(const solver::FEModel<dim> &model)
       {
         // sxx syy szz sxy sxz syz q p eps_p plastic_fraction damage eroded
+        // vented
         std::vector<Vector<float>> fields(
-          12, Vector<float>(model.triangulation->n_active_cells()));
+          13, Vector<float>(model.triangulation->n_active_cells()));
         for (const auto &cell : model.triangulation->active_cell_iterators())
           if (cell->is_locally_owned())
             {
@@ -53,6 +54,7 @@ namespace rockcut
                   fields[10](index) += weight * point->committed.damage.damage;
                 }
               fields[11](index) = model.is_eroded(cell) ? 1 : 0;
+              fields[12](index) = model.is_vented(cell) ? 1 : 0;
             }
         return fields;
       }
@@ -134,7 +136,7 @@ namespace rockcut
       data_out.add_data_vector(scalar_dofs, active_ghosted, "active_set");
 
       const std::vector<Vector<float>> fields    = cell_averages(model);
-      const char                      *names[12] = {"stress_xx",
+      const char                      *names[13] = {"stress_xx",
                                                     "stress_yy",
                                                     "stress_zz",
                                                     "stress_xy",
@@ -145,8 +147,9 @@ namespace rockcut
                                                     "equivalent_plastic_strain",
                                                     "plastic_fraction",
                                                     "damage",
-                                                    "eroded"};
-      for (unsigned int f = 0; f < 12; ++f)
+                                                    "eroded",
+                                                    "vented"};
+      for (unsigned int f = 0; f < 13; ++f)
         if (dim == 3 || (f != 4 && f != 5))
           data_out.add_data_vector(fields[f], names[f]);
       Vector<float> rank(model.triangulation->n_active_cells());

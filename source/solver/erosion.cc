@@ -223,6 +223,7 @@ namespace rockcut
           report.fragment_volume  = Utilities::MPI::sum(fragment, model.comm);
         }
       freeze_orphans();
+      model.update_vented_cells();
       total_volume += report.failed_volume + report.fragment_volume;
       return report;
     }

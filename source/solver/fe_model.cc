@@ -8,6 +8,7 @@
 
 #include <rockcut/solver/boundary_conditions.h>
 #include <rockcut/solver/fe_model.h>
+#include <rockcut/solver/venting.h>
 
 namespace rockcut
 {
@@ -31,7 +32,10 @@ namespace rockcut
                   AffineConstraints<double> &constraints) {
                   add_support_constraints(dof_handler, boundary, constraints);
                 })
-    {}
+    {
+      chip_hold_down = parameters.hold_down.enabled;
+      mud_boundaries = parameters.boundary.pressure_boundaries(dim);
+    }
 
     template <int dim>
     FEModel<dim>::FEModel(
@@ -47,6 +51,7 @@ namespace rockcut
       , face_quadrature(degree + 1)
       , dof_handler(*triangulation)
       , eroded(triangulation->n_active_cells(), 0)
+      , vented(triangulation->n_active_cells(), 0)
       , add_supports(std::move(add_supports))
     {
       dof_handler.distribute_dofs(fe);
@@ -109,6 +114,16 @@ namespace rockcut
         if (!supports.is_constrained(dof))
           supports.add_line(dof);
       supports.close();
+    }
+
+    template <int dim>
+    void
+    FEModel<dim>::update_vented_cells()
+    {
+      if (chip_hold_down)
+        find_vented_cells(*triangulation, eroded, mud_boundaries, vented);
+      else
+        vented = eroded;
     }
 
     template <int dim>

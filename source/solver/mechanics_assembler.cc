@@ -40,8 +40,12 @@ namespace rockcut
                        model.face_quadrature,
                        update_values | update_normal_vectors |
                          update_JxW_values)
+      , cell_pressure_load(model.fe.n_dofs_per_cell())
+      , owned_pressure_load(model.owned, model.comm)
+      , pressure_load(model.owned, model.relevant, model.comm)
     {
       pressure_surface.set_eroded_flags(&model.eroded);
+      pressure_surface.set_vented_flags(&model.vented);
     }
 
     template <int dim>
@@ -58,7 +62,8 @@ namespace rockcut
       const FEValuesExtractors::Vector     u(0);
       std::vector<SymmetricTensor<2, dim>> strains(n_q);
       std::vector<SymmetricTensor<2, dim>> test_strain(n_dofs);
-      cell_residual = 0;
+      cell_residual      = 0;
+      cell_pressure_load = 0;
       if (cell_matrix)
         *cell_matrix = 0;
       if (model.is_eroded(cell))
@@ -120,8 +125,20 @@ namespace rockcut
             }
         }
 
+      add_pressure_load(cell, pressure_factor, cell_residual);
+    }
+
+    template <int dim>
+    void
+    MechanicsAssembler<dim>::add_pressure_load(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const double                                          pressure_factor,
+      Vector<double>                                       &cell_residual)
+    {
+      cell_pressure_load = 0;
       if (pressure == 0 || pressure_factor == 0)
         return;
+      const FEValuesExtractors::Vector u(0);
       for (const unsigned int f : cell->face_indices())
         for (const unsigned int part : pressure_surface.exposed_parts(cell, f))
           {
@@ -130,9 +147,13 @@ namespace rockcut
               {
                 const Tensor<1, dim> traction =
                   -pressure * pressure_factor * face.normal_vector(q);
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  cell_residual(i) -=
-                    face[u].value(i, q) * traction * face.JxW(q);
+                for (unsigned int i = 0; i < cell_residual.size(); ++i)
+                  {
+                    const double load =
+                      face[u].value(i, q) * traction * face.JxW(q);
+                    cell_residual(i) -= load;
+                    cell_pressure_load(i) += load;
+                  }
               }
           }
     }
@@ -164,6 +185,7 @@ namespace rockcut
       cell_residuals.clear();
       cell_dofs.clear();
       residual                  = 0;
+      owned_pressure_load       = 0;
       const unsigned int n_dofs = model.fe.n_dofs_per_cell();
       for (const auto &cell : model.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -177,8 +199,12 @@ namespace rockcut
                           nullptr);
             cell->get_dof_indices(cell_dofs.back());
             residual.add(cell_dofs.back(), cell_residuals.back());
+            if (cell_pressure_load.linfty_norm() > 0)
+              owned_pressure_load.add(cell_dofs.back(), cell_pressure_load);
           }
       residual.compress(VectorOperation::add);
+      owned_pressure_load.compress(VectorOperation::add);
+      pressure_load = owned_pressure_load;
       if (release_factor != 0)
         {
           for (const auto &load : release_loads)

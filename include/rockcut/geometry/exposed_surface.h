@@ -23,6 +23,10 @@ namespace rockcut
      * it has been eroded. A face whose neighbour is refined is exposed
      * subface by subface. Cells are flagged as eroded by their active cell
      * index; the flags must be known on locally owned and ghost cells.
+     * With vented flags as well (the chip hold-down), a face across an
+     * eroded cell counts only when that cell is vented: the confining
+     * pressure's surface leaves out the faces of sealed cavities, the
+     * contact surface (without vented flags) keeps them.
      */
     template <int dim>
     class ExposedSurface
@@ -41,6 +45,14 @@ namespace rockcut
       void
       set_eroded_flags(const std::vector<char> *flags);
 
+      /**
+       * Use the vented flags @p flags (indexed by active cell index, known
+       * on locally owned and ghost cells; nullptr: every eroded cell
+       * counts). The vector must outlive this object.
+       */
+      void
+      set_vented_flags(const std::vector<char> *flags);
+
       /** Whether @p cell has been eroded. */
       template <typename CellIterator>
       bool
@@ -48,6 +60,18 @@ namespace rockcut
       {
         return eroded != nullptr && !cell->is_artificial() &&
                (*eroded)[cell->active_cell_index()] != 0;
+      }
+
+      /**
+       * Whether the faces @p cell exposes are on the surface: it is eroded
+       * and, with vented flags, vented.
+       */
+      template <typename CellIterator>
+      bool
+      is_open(const CellIterator &cell) const
+      {
+        return is_eroded(cell) &&
+               (vented == nullptr || (*vented)[cell->active_cell_index()] != 0);
       }
 
       /**
@@ -68,6 +92,7 @@ namespace rockcut
     private:
       std::set<types::boundary_id> boundaries;
       const std::vector<char>     *eroded = nullptr;
+      const std::vector<char>     *vented = nullptr;
     };
 
     template <int dim>
@@ -91,11 +116,11 @@ namespace rockcut
         {
           std::vector<unsigned int> parts;
           for (unsigned int sf = 0; sf < face->n_children(); ++sf)
-            if (is_eroded(cell->neighbor_child_on_subface(face_no, sf)))
+            if (is_open(cell->neighbor_child_on_subface(face_no, sf)))
               parts.push_back(sf);
           return parts;
         }
-      if (is_eroded(cell->neighbor(face_no)))
+      if (is_open(cell->neighbor(face_no)))
         return {whole_face};
       return {};
     }

@@ -16,6 +16,7 @@
 #include <rockcut/solver/boundary_conditions.h>
 #include <rockcut/solver/erosion_parameters.h>
 #include <rockcut/solver/solver_parameters.h>
+#include <rockcut/solver/venting.h>
 #include <rockcut/study/parametric_study_parameters.h>
 #include <rockcut/triaxial/triaxial_parameters.h>
 
@@ -57,6 +58,8 @@ namespace rockcut
     geometry::ObstacleParameters       obstacle;
     material::MaterialParameters       material;
     solver::ErosionParameters          erosion;
+    /** Entry "Chip hold-down" of subsection "Erosion". */
+    solver::HoldDownParameters         hold_down;
     solver::BoundaryParameters         boundary;
     contact::ContactParameters         contact;
     solver::DiscretizationParameters   discretization;

@@ -22,6 +22,7 @@
 
 #include <functional>
 #include <memory>
+#include <set>
 
 namespace rockcut
 {
@@ -103,6 +104,23 @@ namespace rockcut
         return eroded[cell->active_cell_index()] != 0;
       }
 
+      /** Whether @p cell is eroded and vented (owned or ghost cell). */
+      template <typename CellIterator>
+      bool
+      is_vented(const CellIterator &cell) const
+      {
+        return vented[cell->active_cell_index()] != 0;
+      }
+
+      /**
+       * Recompute the vented flags from the eroded flags (both valid on
+       * owned and ghost cells): with the chip hold-down the eroded cells
+       * the mud reaches from the pressure boundaries (find_vented_cells()),
+       * without it every eroded cell. Call it whenever cells are eroded.
+       */
+      void
+      update_vented_cells();
+
       /** Reset every trial state to committed (after a failed attempt). */
       void
       reset_trial_history();
@@ -152,6 +170,19 @@ namespace rockcut
        * stiffness, load or mass.
        */
       std::vector<char> eroded;
+      /**
+       * Vented-cell flags by active cell index, valid on locally owned and
+       * ghost cells: the eroded cells whose exposed faces carry the
+       * confining pressure (update_vented_cells()).
+       */
+      std::vector<char> vented;
+      /**
+       * Whether sealed eroded cells keep the mud out ('Erosion/Chip
+       * hold-down'); false for a model built on a given mesh.
+       */
+      bool chip_hold_down = false;
+      /** The boundaries open to the mud: those carrying the pressure. */
+      std::set<types::boundary_id> mud_boundaries;
 
     private:
       /** The support conditions, for rebuild_supports(). */

@@ -146,6 +146,19 @@ namespace rockcut
       void
       set_friction_rows(const std::vector<contact::FrictionRow<dim>> &rows);
 
+      /**
+       * The nodal forces of the confining pressure (N) of the last
+       * assemble_residual(): the pressure part of f_ext, p times the
+       * pressure factor on the original free faces and on the faces of
+       * vented eroded cells, zero at nodes whose faces carry no pressure.
+       * Owned and ghost entries.
+       */
+      const TrilinosWrappers::MPI::Vector &
+      confining_load() const
+      {
+        return pressure_load;
+      }
+
       /** Statistics of the last assembly, summed over ranks. */
       PlasticityStatistics
       statistics() const;
@@ -161,6 +174,16 @@ namespace rockcut
                     const double                         pressure_factor,
                     Vector<double>                      &cell_residual,
                     FullMatrix<double>                  *cell_matrix);
+
+      /**
+       * Subtract the confining pressure's load on @p cell's pressurised
+       * faces from @p cell_residual and keep it in cell_pressure_load.
+       */
+      void
+      add_pressure_load(
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        const double                                          pressure_factor,
+        Vector<double>                                       &cell_residual);
 
       FEModel<dim>            &model;
       const material::RockLaw &law;
@@ -179,6 +202,11 @@ namespace rockcut
       reinit_face(const typename DoFHandler<dim>::active_cell_iterator &cell,
                   const unsigned int                                    face_no,
                   const unsigned int                                    part);
+
+      /** The pressure load of the last cell assembled. */
+      Vector<double> cell_pressure_load;
+      /** The pressure load of the last residual: owned, and ghosted. */
+      TrilinosWrappers::MPI::Vector owned_pressure_load, pressure_load;
 
       std::vector<Vector<double>>                             cell_residuals;
       std::vector<std::vector<types::global_dof_index>>       cell_dofs;
