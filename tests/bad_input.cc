@@ -155,6 +155,11 @@ main(int argc, char **argv)
              "chip hold-down not a boolean",
              "subsection Erosion\n set Chip hold-down = maybe\nend",
              {"Chip hold-down", "maybe", "allowed"});
+  check_case(
+    log,
+    "friction on total normal stress not a boolean",
+    "subsection Contact\n set Friction on total normal stress = yes please\nend",
+    {"Friction on total normal stress", "allowed"});
   check_case(log,
              "erosion without damage",
              "subsection Erosion\n set Enable erosion = true\nend",

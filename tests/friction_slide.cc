@@ -10,6 +10,13 @@
 //  - mu = 0 gives no tangential force.
 //  - The slip tests pass with both friction linearisations (fixed-point
 //    loads and consistent rows), and the two give the same forces.
+//  - Under a confining pressure p (the block's free faces and the contact
+//    face carry p, the geostatic stress -p I): with 'Contact/Friction on
+//    total normal stress' the friction acts on the total normal stress, so
+//    in slip Fc = mu (Fn + p A) to 1e-6 (Fn the excess over p, A = l w the
+//    contact face, all of whose nodes are active); without it Fc/Fn = mu
+//    as before. Both linearisations, which give the same Fn (the friction
+//    the equations carry moves Fn by 0.3 %).
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/simulator.h>
 
@@ -19,26 +26,36 @@ using namespace rockcut;
 
 namespace
 {
+  /** Length and width of the block, and its cell size, in m. */
+  const double block_length = 2e-3, block_width = 1e-3, cell = 0.125e-3;
+
   solver::RunResult
   drag(const double       mu,
        const double       slide_um,
        const unsigned int steps,
-       const std::string &linearisation = "fixed point")
+       const std::string &linearisation = "fixed point",
+       const double       pressure_MPa  = 0,
+       const bool         total_normal  = false)
   {
     const std::string text = R"(
 set Dimension = 2
 subsection Rock sample
-  set Length = 2 mm
+  set Length = )" + std::to_string(block_length * 1e3) +
+                             R"( mm
   set Height = 1 mm
-  set Width = 1 mm
-  set Coarse cell size = 0.125 mm
+  set Width = )" + std::to_string(block_width * 1e3) +
+                             R"( mm
+  set Coarse cell size = )" + std::to_string(cell * 1e3) +
+                             R"( mm
 end
 subsection Mesh refinement
   set Groove refinement levels = 0
   set Contact refinement levels = 0
 end
 subsection Boundary conditions
-  set Confining pressure = 0
+  set Confining pressure = )" +
+                             std::to_string(pressure_MPa) +
+                             R"( MPa
 end
 subsection Obstacle
   set Type = flat punch
@@ -57,6 +74,8 @@ subsection Contact
   set Search margin = 0.5 mm
   set Friction linearisation = )" +
                              linearisation + R"(
+  set Friction on total normal stress = )" +
+                             (total_normal ? "true" : "false") + R"(
 end
 )" + rockcut_tests::elastic_rock() +
                              R"(
@@ -105,6 +124,43 @@ main(int argc, char **argv)
                                1e-6);
           }
       }
+
+  const double       p_MPa = 10, p_confining = p_MPa * 1e6;
+  const unsigned int top_nodes =
+    static_cast<unsigned int>(std::round(block_length / cell)) + 1;
+  double fixed_point_fn = 0; // Fn of the fixed point, total normal stress
+  for (const std::string linearisation : {"fixed point", "consistent"})
+    {
+      const double mu = 0.3;
+      const auto on = drag(mu, 20, 4, linearisation, p_MPa, true).steps.back();
+      const auto off =
+        drag(mu, 20, 4, linearisation, p_MPa, false).steps.back();
+      const std::string tag = "slip under p (" + linearisation + ")";
+      log.check(tag + ": every node of the top face is active",
+                on.active_set_size == top_nodes &&
+                  off.active_set_size == top_nodes);
+      log.check(tag + ": no node sticks",
+                on.stick_nodes == 0 && off.stick_nodes == 0);
+      log.check_relative(tag + ", total normal stress: Fc = mu (Fn + p A)",
+                         on.cutting_force,
+                         mu * (on.normal_force +
+                               p_confining * block_length * block_width),
+                         1e-6);
+      // The friction the equations carry decides Fn: the consistent rows
+      // must carry the same mu (lambda + p) A as the fixed-point loads.
+      if (linearisation == "fixed point")
+        fixed_point_fn = on.normal_force;
+      else
+        log.check_relative(tag + ", total normal stress: Fn as with the "
+                                 "fixed point",
+                           on.normal_force,
+                           fixed_point_fn,
+                           1e-6);
+      log.check_relative(tag + ", contact pressure: Fc/Fn = mu",
+                         off.cutting_force / off.normal_force,
+                         mu,
+                         1e-6);
+    }
 
   const auto small       = drag(0.6, 0.02, 1).steps.back();
   const auto double_drag = drag(0.6, 0.04, 1).steps.back();

@@ -59,6 +59,7 @@ namespace rockcut
                                             const double       mu)
       : state(n_nodes, ContactStatus::inactive)
       , slip_force(n_nodes)
+      , confining_force(n_nodes, 0.0)
       , stick_slip(n_nodes, 0.0)
       , constant(c)
       , mu(mu)
@@ -76,12 +77,14 @@ namespace rockcut
 
     template <int dim>
     unsigned int
-    ContactActiveSet<dim>::update(const std::vector<ContactNode<dim>>  &nodes,
-                                  const std::vector<ContactPoint<dim>> &points,
-                                  const TrilinosWrappers::MPI::Vector &residual,
-                                  const std::vector<Tensor<1, dim>>   &slips,
-                                  const bool allow_release,
-                                  const bool allow_stick)
+    ContactActiveSet<dim>::update(
+      const std::vector<ContactNode<dim>>  &nodes,
+      const std::vector<ContactPoint<dim>> &points,
+      const TrilinosWrappers::MPI::Vector  &residual,
+      const std::vector<Tensor<1, dim>>    &slips,
+      const bool                            allow_release,
+      const bool                            allow_stick,
+      const TrilinosWrappers::MPI::Vector  *confining_load)
     {
       unsigned int changes = 0;
       for (unsigned int i = 0; i < nodes.size(); ++i)
@@ -92,6 +95,12 @@ namespace rockcut
           ContactStatus now       = ContactStatus::inactive;
           slip_force[i]           = Tensor<1, dim>();
           stick_slip[i]           = 0;
+          confining_force[i] =
+            confining_load ? nodal_vector(nodes[i], *confining_load) * n : 0;
+          // The normal stress the friction sees, and its Coulomb bound.
+          const double normal = lambda + confining_force[i] / nodes[i].area;
+          const double friction_bound =
+            bound + confining_force[i] / nodes[i].area;
           // Once releases are barred, an active node stays active (and a
           // slipping node keeps slipping): the set then changes
           // monotonically and the iteration cannot cycle.
@@ -106,15 +115,15 @@ namespace rockcut
                   const Tensor<1, dim> t = (r - (r * n) * n) / nodes[i].area;
                   const Tensor<1, dim> xi =
                     t - tangential_factor * constant * slips[i];
-                  if (xi.norm() <= mu * bound &&
+                  if (xi.norm() <= mu * friction_bound &&
                       (allow_stick || state[i] != ContactStatus::slip))
                     {
                       now           = ContactStatus::stick;
                       stick_slip[i] = slips[i].norm();
                     }
-                  else if (lambda > 0 && xi.norm() > 0)
+                  else if (normal > 0 && xi.norm() > 0)
                     slip_force[i] =
-                      mu * lambda * nodes[i].area * xi / xi.norm();
+                      mu * normal * nodes[i].area * xi / xi.norm();
                 }
             }
           if (now != state[i] && nodes[i].locally_owned)
@@ -199,9 +208,10 @@ namespace rockcut
             FrictionRow<dim> row;
             for (unsigned int d = 0; d < dim; ++d)
               row.dofs[d] = nodes[i].dofs[d];
-            row.normal    = points[i].normal;
-            row.direction = slip_force[i] / slip_force[i].norm();
-            row.mu        = mu;
+            row.normal        = points[i].normal;
+            row.direction     = slip_force[i] / slip_force[i].norm();
+            row.mu            = mu;
+            row.normal_offset = confining_force[i];
             rows.push_back(row);
           }
       return rows;

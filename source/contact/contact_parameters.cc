@@ -81,6 +81,20 @@ namespace rockcut
         "the friction carries a large share of the load. A load step that "
         "fails at the smallest increment ('Solver/Maximum cutbacks') is "
         "retried with the other linearisation before the run stops.");
+      declare_entry(
+        prm,
+        "Friction on total normal stress",
+        "false",
+        Patterns::Bool(),
+        "Whether the Coulomb friction of an active contact node acts on the "
+        "total normal stress: mu (lambda + p) A instead of mu lambda A, "
+        "where lambda is the contact pressure read from the residual, the "
+        "excess over the confining pressure p that the exposed faces carry "
+        "(see 'Erosion/Chip hold-down'), and A the node's area. Only where "
+        "the node's faces carry p: the pressure's share is the node's nodal "
+        "force of p along the contact normal, zero on sealed or unloaded "
+        "faces. It is the friction of a contact the mud does not enter. "
+        "Both friction linearisations use it, the stick test too. No unit.");
       declare_entry(prm,
                     "Gap tolerance",
                     "1e-8",
@@ -108,6 +122,8 @@ namespace rockcut
       release_iterations   = prm.get_integer("Release iterations");
       stick_iterations     = prm.get_integer("Stick iterations");
       consistent_friction  = prm.get("Friction linearisation") == "consistent";
+      friction_on_total_normal_stress =
+        prm.get_bool("Friction on total normal stress");
       prm.leave_subsection();
     }
   } // namespace contact

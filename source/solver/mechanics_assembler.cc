@@ -364,6 +364,16 @@ namespace rockcut
           value(0) = sign * release_factor * load.second;
           constraints.distribute_local_to_global(value, dof, vector);
         }
+      // The constant part mu normal_offset s of the friction rows, once per
+      // node (by its owner): r - mu (n . r + normal_offset) s = 0.
+      for (const auto &row : friction_rows)
+        if (row.normal_offset != 0 && model.owned.is_element(row.dofs[0]))
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              dof[0]   = row.dofs[d];
+              value(0) = sign * row.mu * row.normal_offset * row.direction[d];
+              constraints.distribute_local_to_global(value, dof, vector);
+            }
     }
 
     template <int dim>

@@ -164,16 +164,16 @@ namespace rockcut
           for (unsigned int iteration = 0;; ++iteration)
             {
               const bool         allow_release = iteration < release_limit;
-              const unsigned int changes =
-                Utilities::MPI::sum(contact.active_set.update(
-                                      contact.nodes,
-                                      contact.points,
-                                      residual,
-                                      contact.slips,
-                                      allow_release,
-                                      iteration <
-                                        contact_parameters.stick_iterations),
-                                    model.comm);
+              const unsigned int changes       = Utilities::MPI::sum(
+                contact.active_set.update(contact.nodes,
+                                          contact.points,
+                                          residual,
+                                          contact.slips,
+                                          allow_release,
+                                          iteration <
+                                            contact_parameters.stick_iterations,
+                                          confining_load()),
+                model.comm);
               set_friction(contact);
               build_constraints(contact);
               const double norm = free_residual_norm();

@@ -73,6 +73,13 @@ namespace rockcut
       Tensor<1, dim> direction;
       /** Friction coefficient mu. */
       double mu = 0;
+      /**
+       * The part of the node's normal force that the residual leaves out
+       * (N): the confining pressure's load f_p . n where the friction acts
+       * on the total normal stress, else 0. The equations are then
+       * r - mu (n . r + normal_offset) s = 0.
+       */
+      double normal_offset = 0;
     };
 
     /**
@@ -93,6 +100,14 @@ namespace rockcut
      * nodal load (friction_loads()), with lambda from the last residual:
      * a fixed point inside Newton's iteration. With mu = 0 every active
      * node slips without friction load, the frictionless active set.
+     *
+     * lambda is the excess of the normal stress over the confining pressure
+     * p that the exposed faces carry. Given the confining pressure's nodal
+     * load f_p (update()'s @p confining_load), the friction acts on the
+     * total normal stress instead: lambda + f_p . n / A replaces lambda in
+     * the stick test and in the friction force, which is mu (lambda A +
+     * f_p . n) (t - c s)/|t - c s|; f_p . n = p A where the node's faces
+     * carry p and 0 where they carry none.
      */
     template <int dim>
     class ContactActiveSet
@@ -111,16 +126,20 @@ namespace rockcut
        * loads), the contact points and each node's slip over the step
        * @p slips (one per node, m). With @p allow_release false, active
        * nodes stay active; with @p allow_stick false, slipping nodes keep
-       * slipping (safeguards against cycling late in a Newton solve). Returns
-       * the number of nodes whose state changed on this rank.
+       * slipping (safeguards against cycling late in a Newton solve). With
+       * @p confining_load (ghosted, N: the confining pressure's nodal load
+       * that the residual subtracts) the friction acts on the total normal
+       * stress; nullptr: on the contact pressure alone. Returns the number
+       * of nodes whose state changed on this rank.
        */
       unsigned int
       update(const std::vector<ContactNode<dim>>  &nodes,
              const std::vector<ContactPoint<dim>> &points,
              const TrilinosWrappers::MPI::Vector  &residual,
              const std::vector<Tensor<1, dim>>    &slips,
-             const bool                            allow_release = true,
-             const bool                            allow_stick   = true);
+             const bool                            allow_release  = true,
+             const bool                            allow_stick    = true,
+             const TrilinosWrappers::MPI::Vector  *confining_load = nullptr);
 
       /**
        * Add the constraints of the active nodes to @p constraints (not yet
@@ -243,6 +262,8 @@ namespace rockcut
     private:
       std::vector<ContactStatus>  state;
       std::vector<Tensor<1, dim>> slip_force;
+      /** f_p . n of each node at the last update (0 without). */
+      std::vector<double> confining_force;
       /** |slip| of stuck nodes at the last update (a constraint error). */
       std::vector<double> stick_slip;
       double              constant;

@@ -34,6 +34,12 @@ namespace rockcut
        * (consistent) or is a nodal load from the last residual (fixed point).
        */
       bool consistent_friction = false;
+      /**
+       * Whether the friction of an active node acts on the total normal
+       * stress lambda + p where its faces carry the confining pressure p,
+       * instead of on the contact pressure lambda (the excess over p).
+       */
+      bool friction_on_total_normal_stress = false;
 
       /** Declare the entries of subsection "Contact". */
       static void

@@ -139,9 +139,10 @@ namespace rockcut
 
       /**
        * Replace the equations of slipping contact nodes by
-       * r - mu (n . r) s = 0 (consistent friction) in the condensed residual
-       * and in the Newton system, tangent included. Each rank gives the rows
-       * of every node its cells touch (owned and ghost nodes).
+       * r - mu (n . r + o) s = 0 (consistent friction, o the row's
+       * normal_offset) in the condensed residual and in the Newton system,
+       * tangent included. Each rank gives the rows of every node its cells
+       * touch (owned and ghost nodes).
        */
       void
       set_friction_rows(const std::vector<contact::FrictionRow<dim>> &rows);
@@ -235,8 +236,8 @@ namespace rockcut
                           FullMatrix<double> *cell_matrix) const;
 
       /**
-       * Add sign times the nodal loads and the release load to @p vector
-       * through constraints.
+       * Add sign times the nodal loads, the release load and the constant
+       * part of the friction rows to @p vector through constraints.
        */
       void
       add_nodal_loads(const AffineConstraints<double> &constraints,

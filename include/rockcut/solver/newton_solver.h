@@ -128,6 +128,19 @@ namespace rockcut
       void
       set_friction(const ContactState<dim> &contact);
 
+      /**
+       * The confining pressure's nodal load for the friction on the total
+       * normal stress ('Contact/Friction on total normal stress'), else
+       * nullptr.
+       */
+      const TrilinosWrappers::MPI::Vector *
+      confining_load() const
+      {
+        return contact_parameters.friction_on_total_normal_stress ?
+                 &assembler.confining_load() :
+                 nullptr;
+      }
+
       /** Supports, hanging nodes and the active contact constraints. */
       void
       build_constraints(ContactState<dim> &contact);
