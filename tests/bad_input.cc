@@ -168,6 +168,15 @@ main(int argc, char **argv)
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});
   check_case(log,
+             "chip hold-down not a boolean",
+             "subsection Erosion\n set Chip hold-down = maybe\nend",
+             {"Chip hold-down", "maybe", "allowed"});
+  check_case(
+    log,
+    "friction on total normal stress not a boolean",
+    "subsection Contact\n set Friction on total normal stress = yes please\nend",
+    {"Friction on total normal stress", "allowed"});
+  check_case(log,
              "erosion without damage",
              "subsection Material\n subsection Damage\n  set Enable damage = "
              "false\n end\nend\nsubsection Erosion\n set Enable erosion = "

@@ -21,7 +21,8 @@ namespace rockcut
                     "fragment, or the distortion limit. A removed cell stays "
                     "in the mesh without stiffness, load or mass; the faces "
                     "it exposes become contact candidates and carry the "
-                    "confining pressure. No unit.");
+                    "confining pressure where the mud reaches them ('Chip "
+                    "hold-down'). No unit.");
       declare_entry(prm,
                     "Failure criterion",
                     "any point",

@@ -150,12 +150,26 @@ namespace rockcut
 
       /**
        * Replace the equations of slipping contact nodes by
-       * r - mu (n . r) s = 0 (consistent friction) in the condensed residual
-       * and in the Newton system, tangent included. Each rank gives the rows
-       * of every node its cells touch (owned and ghost nodes).
+       * r - mu (n . r + o) s = 0 (consistent friction, o the row's
+       * normal_offset) in the condensed residual and in the Newton system,
+       * tangent included. Each rank gives the rows of every node its cells
+       * touch (owned and ghost nodes).
        */
       void
       set_friction_rows(const std::vector<contact::FrictionRow<dim>> &rows);
+
+      /**
+       * The nodal forces of the confining pressure (N) of the last
+       * assemble_residual(): the pressure part of f_ext, p times the
+       * pressure factor on the original free faces and on the faces of
+       * vented eroded cells, zero at nodes whose faces carry no pressure.
+       * Owned and ghost entries.
+       */
+      const TrilinosWrappers::MPI::Vector &
+      confining_load() const
+      {
+        return pressure_load;
+      }
 
       /** Statistics of the last assembly, summed over ranks. */
       PlasticityStatistics
@@ -172,6 +186,16 @@ namespace rockcut
                     const double                         pressure_factor,
                     Vector<double>                      &cell_residual,
                     FullMatrix<double>                  *cell_matrix);
+
+      /**
+       * Subtract the confining pressure's load on @p cell's pressurised
+       * faces from @p cell_residual and keep it in cell_pressure_load.
+       */
+      void
+      add_pressure_load(
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        const double                                          pressure_factor,
+        Vector<double>                                       &cell_residual);
 
       FEModel<dim>            &model;
       const material::RockLaw &law;
@@ -198,6 +222,11 @@ namespace rockcut
       reinit_face(const typename DoFHandler<dim>::active_cell_iterator &cell,
                   const unsigned int                                    face_no,
                   const unsigned int                                    part);
+
+      /** The pressure load of the last cell assembled. */
+      Vector<double> cell_pressure_load;
+      /** The pressure load of the last residual: owned, and ghosted. */
+      TrilinosWrappers::MPI::Vector owned_pressure_load, pressure_load;
 
       std::vector<Vector<double>>                             cell_residuals;
       std::vector<std::vector<types::global_dof_index>>       cell_dofs;
@@ -226,8 +255,8 @@ namespace rockcut
                           FullMatrix<double> *cell_matrix) const;
 
       /**
-       * Add sign times the nodal loads and the release load to @p vector
-       * through constraints.
+       * Add sign times the nodal loads, the release load and the constant
+       * part of the friction rows to @p vector through constraints.
        */
       void
       add_nodal_loads(const AffineConstraints<double> &constraints,
