@@ -52,6 +52,7 @@ namespace rockcut
     solver::DiscretizationParameters::declare(prm);
     solver::LoadingParameters::declare(prm);
     solver::SolverParameters::declare(prm);
+    explicit_dynamics::ExplicitParameters::declare(prm);
     postprocess::OutputParameters::declare(prm);
     triaxial::TriaxialParameters::declare(prm);
     calibration::CalibrationParameters::declare(prm);
@@ -85,6 +86,7 @@ namespace rockcut
     discretization.parse(prm);
     loading.parse(prm);
     solver.parse(prm);
+    explicit_solver.parse(prm);
     output.parse(prm);
     triaxial.parse(prm);
     calibration.parse(prm);
@@ -152,6 +154,13 @@ namespace rockcut
             "Erosion/Enable erosion",
             "nothing can fail: set 'Material/Damage/Enable damage = true' or "
             "a positive 'Erosion/Erosion plastic strain'");
+    require(solver.time_integration !=
+                solver::TimeIntegration::explicit_dynamics ||
+              obstacle.direction == geometry::ContactDirection::normal,
+            "Obstacle/Contact direction",
+            "the explicit engine's penalty contact acts along the obstacle's "
+            "normal: set 'normal' or 'Solver/Time integration = "
+            "quasi-static'");
     if (simulation_type == SimulationType::calibration)
       {
         // Fail at parse time (and in --validate) on what the fit would

@@ -42,6 +42,17 @@ namespace rockcut
                                                                1000.0}};
         static const std::map<std::string, double> fracture_energy = {
           {"J/m^2", 1.0}, {"N/m", 1.0}, {"N/mm", 1000.0}};
+        static const std::map<std::string, double> time     = {{"s", 1.0},
+                                                               {"ms", 1e-3},
+                                                               {"us", 1e-6}};
+        static const std::map<std::string, double> velocity = {{"m/s", 1.0},
+                                                               {"cm/s", 1e-2},
+                                                               {"mm/s", 1e-3},
+                                                               {"in/s", 0.0254},
+                                                               {"ft/s", 0.3048},
+                                                               {"m/min",
+                                                                1.0 / 60}};
+        static const std::map<std::string, double> rate     = {{"1/s", 1.0}};
         switch (quantity)
           {
             case Quantity::length:
@@ -54,6 +65,12 @@ namespace rockcut
               return density;
             case Quantity::fracture_energy:
               return fracture_energy;
+            case Quantity::time:
+              return time;
+            case Quantity::velocity:
+              return velocity;
+            case Quantity::rate:
+              return rate;
             default:
               return none;
           }
@@ -81,6 +98,12 @@ namespace rockcut
               return "density";
             case Quantity::fracture_energy:
               return "fracture energy";
+            case Quantity::time:
+              return "time";
+            case Quantity::velocity:
+              return "velocity";
+            case Quantity::rate:
+              return "rate";
             default:
               return "number";
           }
@@ -129,6 +152,12 @@ namespace rockcut
             return "kg/m^3";
           case Quantity::fracture_energy:
             return "J/m^2";
+          case Quantity::time:
+            return "s";
+          case Quantity::velocity:
+            return "m/s";
+          case Quantity::rate:
+            return "1/s";
           default:
             return "";
         }
@@ -190,6 +219,12 @@ namespace rockcut
             return format_number(si_value) + " kg/m^3";
           case Quantity::fracture_energy:
             return format_number(si_value) + " J/m^2";
+          case Quantity::time:
+            return format_number(si_value) + " s";
+          case Quantity::velocity:
+            return format_number(si_value) + " m/s";
+          case Quantity::rate:
+            return format_number(si_value) + " 1/s";
           default:
             return format_number(si_value);
         }

@@ -125,7 +125,14 @@ namespace rockcut
                           yield,
                           1e-6,
                           yield <= 1e-6});
-      const double gap_bound = std::max(10 * p.contact.gap_tolerance, 1e-6);
+      // The explicit engine's penalty contact lets a node penetrate by the
+      // force over the penalty stiffness (doc/explicit.md): bounded there
+      // by a tenth of the smallest cell instead of the active set's gap
+      // tolerance.
+      const bool penalty =
+        p.solver.time_integration == solver::TimeIntegration::explicit_dynamics;
+      const double gap_bound =
+        penalty ? 0.1 : std::max(10 * p.contact.gap_tolerance, 1e-6);
       checks.push_back({"no penetration (max penetration / h_min)",
                         penetration / h,
                         gap_bound,
@@ -246,6 +253,13 @@ namespace rockcut
       json.add("back_rake_deg", p.cutter.back_rake_angle * 180 / M_PI);
       json.add("chamfer_size_m", p.cutter.chamfer_size);
       json.add("self_checks_passed", all_passed ? "yes" : "no");
+      json.add("time_integration",
+               p.solver.time_integration ==
+                   solver::TimeIntegration::explicit_dynamics ?
+                 "explicit" :
+                 "quasi-static");
+      for (const auto &metric : result.metrics)
+        json.add(metric.first, metric.second);
       json.write(directory + "summary.json");
     }
   } // namespace postprocess

@@ -9,6 +9,8 @@
 #include <rockcut/postprocess/output_directory.h>
 #include <rockcut/postprocess/run_report.h>
 #include <rockcut/postprocess/visualization.h>
+#include <rockcut/solver/cut_metrics.h>
+#include <rockcut/solver/engine_registry.h>
 #include <rockcut/solver/erosion.h>
 #include <rockcut/solver/simulator.h>
 
@@ -22,33 +24,6 @@ namespace rockcut
   {
     namespace
     {
-      /** The box the obstacle sweeps over its whole path, enlarged. */
-      template <int dim>
-      BoundingBox<dim>
-      swept_box(geometry::Obstacle<dim>           &obstacle,
-                const geometry::ObstaclePath<dim> &path,
-                const double                       margin)
-      {
-        Point<dim> lower, upper;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            lower[d] = std::numeric_limits<double>::max();
-            upper[d] = -lower[d];
-          }
-        for (const double t : {0.0, 1.0, 2.0})
-          {
-            obstacle.set_translation(path.translation(t));
-            const auto box = obstacle.bounding_box().get_boundary_points();
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                lower[d] = std::min(lower[d], box.first[d] - margin);
-                upper[d] = std::max(upper[d], box.second[d] + margin);
-              }
-          }
-        obstacle.set_translation(path.translation(0));
-        return BoundingBox<dim>(std::make_pair(lower, upper));
-      }
-
       /** Whether the increment from load parameter a to b is part of the cut.
        */
       bool
@@ -424,38 +399,6 @@ namespace rockcut
       }
 
       /**
-       * The nominal cut area: in 2D the depth of cut times the sample width;
-       * in 3D the cross-section of the cutter below the original surface,
-       * chamfer included, the integral over the height h above the lowest
-       * point of the cutter's width there (0 for other obstacles).
-       */
-      template <int dim>
-      double
-      nominal_cut_area(const RunParameters &p)
-      {
-        if (p.obstacle.type != geometry::ObstacleType::pdc_cutter)
-          return 0;
-        const double doc = p.cutter.depth_of_cut;
-        if (dim == 2)
-          return doc * p.sample.width;
-        const geometry::PDCCutter<3> cutter(p.cutter);
-        const unsigned int           n    = 400; // Simpson intervals
-        double                       area = 0;
-        for (unsigned int k = 0; k <= n; ++k)
-          {
-            const double weight = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
-            area += weight * 2 * cutter.groove_half_width(doc * k / n);
-          }
-        return area * doc / (3 * n);
-      }
-
-      /** Cutting, normal and lateral force on the obstacle, N. */
-      struct ObstacleForces
-      {
-        double cutting = 0, normal = 0, lateral = 0;
-      };
-
-      /**
        * The forces on the obstacle at the current equilibrium (all ranks;
        * in 2D times the sample width).
        */
@@ -467,16 +410,7 @@ namespace rockcut
           c.contact.nodes, c.contact.points, c.contact.active_set, c.residual);
         for (unsigned int d = 0; d < dim; ++d)
           force[d] = Utilities::MPI::sum(force[d], c.model.comm);
-        const double   width = dim == 2 ? p.sample.width : 1.0;
-        Tensor<1, dim> lateral;
-        if (dim == 3)
-          {
-            lateral[0]       = -c.path.direction()[dim - 1];
-            lateral[dim - 1] = c.path.direction()[0];
-          }
-        return {width * (force * c.path.direction()),
-                -width * force[1],
-                width * (force * lateral)};
+        return force_components(force, c.path, p);
       }
 
       /** The record of a converged step. */
@@ -501,11 +435,8 @@ namespace rockcut
         const PlasticityStatistics stats = c.assembler.statistics();
 
         postprocess::StepRecord r;
-        r.step              = step;
-        r.time              = t;
-        r.cutter_x          = c.path.translation(t)[0];
-        r.cut_distance      = c.path.cut_distance(t);
-        r.depth             = -c.path.translation(t)[1];
+        r.step = step;
+        set_position(r, c.path, t);
         r.cutting_force     = forces.cutting;
         r.normal_force      = forces.normal;
         r.lateral_force     = forces.lateral;
@@ -599,10 +530,9 @@ namespace rockcut
       }
     } // namespace
 
-    template <int dim>
-    Simulator<dim>::Simulator(const RunParameters &parameters,
-                              const MPI_Comm       comm,
-                              const bool           write_files)
+    RunFrame::RunFrame(const RunParameters &parameters,
+                       const MPI_Comm       comm,
+                       const bool           write_files)
       : parameters(parameters)
       , comm(comm)
       , write_files(write_files)
@@ -612,44 +542,36 @@ namespace rockcut
       , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
     {}
 
-    template <int dim>
-    RunResult
-    Simulator<dim>::run()
+    void
+    RunFrame::prepare_directory()
     {
-      Timer     wall(comm, true);
-      RunResult result;
       if (write_files)
         directory =
           postprocess::prepare_output_directory(parameters.output,
                                                 parameters.parameter_file,
                                                 comm);
-      postprocess::print_run_header(pcout, parameters);
-      try
-        {
-          for (unsigned int cycle = 0; cycle < parameters.refinement.n_cycles;
-               ++cycle)
-            {
-              Timer cycle_timer(comm, true);
-              run_cycle(cycle, result);
-              result.cycles.back().wall_time = cycle_timer.wall_time();
-            }
-        }
-      catch (const NonConvergence &failure)
-        {
-          result.wall_time = wall.wall_time();
-          if (write_files)
-            postprocess::write_summary(
-              directory, parameters, result, comm, failure.what());
-          throw;
-        }
-      result.wall_time = wall.wall_time();
-      result.checks    = postprocess::self_checks(parameters, result);
-      if (write_files)
-        {
-          postprocess::write_cycles_file(directory + "cycles.csv",
-                                         result.cycles);
-          postprocess::write_summary(directory, parameters, result, comm, "");
-        }
+    }
+
+    template <int dim>
+    Simulator<dim>::Simulator(const RunParameters &parameters,
+                              const MPI_Comm       comm,
+                              const bool           write_files)
+      : RunFrame(parameters, comm, write_files)
+    {}
+
+    template <int dim>
+    RunResult
+    Simulator<dim>::run()
+    {
+      prepare_directory();
+      const RunResult result =
+        postprocess::run_cycles(parameters,
+                                comm,
+                                pcout,
+                                directory,
+                                [this](const unsigned int cycle, RunResult &r) {
+                                  run_cycle(cycle, r);
+                                });
       report(result);
       return result;
     }
@@ -833,6 +755,8 @@ namespace rockcut
                    const MPI_Comm       comm,
                    const bool           write_files)
     {
+      if (parameters.solver.time_integration != TimeIntegration::quasi_static)
+        return run_registered_engine(parameters, comm, write_files);
       if (parameters.dimension == 2)
         return Simulator<2>(parameters, comm, write_files).run();
       return Simulator<3>(parameters, comm, write_files).run();

@@ -44,15 +44,18 @@ namespace rockcut
                     Patterns::Integer(0, 100000),
                     "Number of equal load steps of the horizontal cut "
                     "after the indentation. No unit.");
-      declare_entry(prm,
-                    "Cutter speed",
-                    "0.25",
-                    Patterns::Double(1e-9, 1e3),
-                    "Speed of the obstacle along its path (indentation "
-                    "and cut). The runs are quasi-static; the speed only "
-                    "turns load steps into time increments for rate "
-                    "effects ('Material/Viscosity/Relaxation time'). Unit: "
-                    "m/s (no suffix).");
+      declare_entry(
+        prm,
+        "Cutter speed",
+        "0.25 m/s",
+        units::QuantityPattern(units::Quantity::velocity, 1e-9, 1e3),
+        "Speed of the obstacle along its path (indentation and cut). In a "
+        "quasi-static run the speed only turns load steps into time "
+        "increments for rate effects ('Material/Viscosity/Relaxation time', "
+        "'Material/Damage/Viscosity'); in an explicit run ('Solver/Time "
+        "integration = explicit') the obstacle moves at this speed, reached "
+        "and left with the smooth ramp of 'Solver/Explicit/Speed ramp "
+        "time'. Unit: velocity (m/s, mm/s, ...; a bare number is m/s).");
       prm.leave_subsection();
     }
 
@@ -62,7 +65,8 @@ namespace rockcut
       prm.enter_subsection("Loading");
       indentation_steps = prm.get_integer("Indentation steps");
       cut_steps         = prm.get_integer("Cut steps");
-      cutter_speed      = prm.get_double("Cutter speed");
+      cutter_speed      = units::parse_quantity(prm.get("Cutter speed"),
+                                           units::Quantity::velocity);
       prm.leave_subsection();
     }
 
@@ -70,6 +74,17 @@ namespace rockcut
     SolverParameters::declare(ParameterHandler &prm)
     {
       prm.enter_subsection("Solver");
+      declare_entry(
+        prm,
+        "Time integration",
+        "quasi-static",
+        Patterns::Selection("quasi-static|explicit"),
+        "How a cutting run is advanced: 'quasi-static' (load steps solved "
+        "by Newton's method with the contact active set) or 'explicit' "
+        "(explicit dynamics: central differences with a lumped mass, "
+        "penalty contact and the obstacle moving at 'Loading/Cutter "
+        "speed'; its entries are in subsection 'Solver/Explicit', see "
+        "doc/explicit.md).");
       declare_entry(prm,
                     "Maximum Newton iterations",
                     "30",
@@ -171,6 +186,9 @@ namespace rockcut
     SolverParameters::parse(ParameterHandler &prm)
     {
       prm.enter_subsection("Solver");
+      time_integration       = prm.get("Time integration") == "explicit" ?
+                                 TimeIntegration::explicit_dynamics :
+                                 TimeIntegration::quasi_static;
       max_newton_iterations  = prm.get_integer("Maximum Newton iterations");
       relative_tolerance     = prm.get_double("Relative tolerance");
       absolute_tolerance     = prm.get_double("Absolute tolerance");

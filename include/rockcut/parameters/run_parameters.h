@@ -8,6 +8,7 @@
 #include <rockcut/calibration/calibration_parameters.h>
 #include <rockcut/contact/contact_parameters.h>
 #include <rockcut/discrepancy/discrepancy_parameters.h>
+#include <rockcut/explicit/explicit_parameters.h>
 #include <rockcut/geometry/obstacle_setup.h>
 #include <rockcut/geometry/pdc_cutter.h>
 #include <rockcut/geometry/rock_sample.h>
@@ -62,10 +63,12 @@ namespace rockcut
     solver::DiscretizationParameters   discretization;
     solver::LoadingParameters          loading;
     solver::SolverParameters           solver;
-    postprocess::OutputParameters      output;
-    triaxial::TriaxialParameters       triaxial;
-    calibration::CalibrationParameters calibration;
-    study::ParametricStudyParameters   study;
+    /** Subsection "Solver/Explicit". */
+    explicit_dynamics::ExplicitParameters explicit_solver;
+    postprocess::OutputParameters         output;
+    triaxial::TriaxialParameters          triaxial;
+    calibration::CalibrationParameters    calibration;
+    study::ParametricStudyParameters      study;
     /** Subsection "Discrepancy". */
     discrepancy::DiscrepancyParameters discrepancy;
     /** Subsection "Synthetic data". */

@@ -24,12 +24,15 @@ namespace rockcut
      */
     enum class Quantity
     {
-      length,         ///< SI unit m
-      pressure,       ///< SI unit Pa (also used for stresses and moduli)
-      angle,          ///< SI unit rad, but a bare number means degrees
-      dimensionless,  ///< no unit accepted
-      density,        ///< SI unit kg/m^3
-      fracture_energy ///< SI unit J/m^2 = N/m
+      length,          ///< SI unit m
+      pressure,        ///< SI unit Pa (also used for stresses and moduli)
+      angle,           ///< SI unit rad, but a bare number means degrees
+      dimensionless,   ///< no unit accepted
+      density,         ///< SI unit kg/m^3
+      fracture_energy, ///< SI unit J/m^2 = N/m
+      time,            ///< SI unit s
+      velocity,        ///< SI unit m/s
+      rate             ///< SI unit 1/s
     };
 
     /**

@@ -3,6 +3,7 @@
 #define rockcut_postprocess_run_report_h
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
 
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/postprocess/results.h>
@@ -70,6 +71,54 @@ namespace rockcut
     /** A number rounded to four significant digits, for test output. */
     std::string
     rounded(const double value);
+
+    /**
+     * The frame of a cutting run that its engines share: print the run
+     * header, call @p run_cycle(cycle, result) for each refinement cycle
+     * (timing it), then record the wall time, put the self-checks before
+     * the checks the engine added and, if @p directory is not empty, write
+     * cycles.csv and summary.json. When run_cycle throws a
+     * solver::NonConvergence (or a class derived from it), summary.json
+     * records the failure and the exception is passed on.
+     */
+    template <typename RunCycle>
+    solver::RunResult
+    run_cycles(const RunParameters &parameters,
+               const MPI_Comm       comm,
+               ConditionalOStream  &out,
+               const std::string   &directory,
+               RunCycle           &&run_cycle)
+    {
+      Timer             wall(comm, true);
+      solver::RunResult result;
+      print_run_header(out, parameters);
+      try
+        {
+          for (unsigned int cycle = 0; cycle < parameters.refinement.n_cycles;
+               ++cycle)
+            {
+              Timer cycle_timer(comm, true);
+              run_cycle(cycle, result);
+              result.cycles.back().wall_time = cycle_timer.wall_time();
+            }
+        }
+      catch (const solver::NonConvergence &failure)
+        {
+          result.wall_time = wall.wall_time();
+          if (!directory.empty())
+            write_summary(directory, parameters, result, comm, failure.what());
+          throw;
+        }
+      result.wall_time  = wall.wall_time();
+      const auto checks = self_checks(parameters, result);
+      result.checks.insert(result.checks.begin(), checks.begin(), checks.end());
+      if (!directory.empty())
+        {
+          write_cycles_file(directory + "cycles.csv", result.cycles);
+          write_summary(directory, parameters, result, comm, "");
+        }
+      return result;
+    }
   } // namespace postprocess
 } // namespace rockcut
 

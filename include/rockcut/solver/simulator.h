@@ -64,6 +64,36 @@ namespace rockcut
       double wall_time = 0;
       /** Self-checks of the last cycle. */
       std::vector<Check> checks;
+      /**
+       * Further figures of the engine for summary.json, in order (e.g. the
+       * explicit engine's energy balance): key and value.
+       */
+      std::vector<std::pair<std::string, double>> metrics;
+    };
+
+    /**
+     * What a cutting run's engine holds besides its model: the parameters,
+     * the communicator, whether files are written, the screen on rank 0,
+     * the timer and the output directory.
+     */
+    struct RunFrame
+    {
+      /** Set up for @p parameters on @p comm. */
+      RunFrame(const RunParameters &parameters,
+               const MPI_Comm       comm,
+               const bool           write_files);
+
+      /** Prepare the output directory if files are written. */
+      void
+      prepare_directory();
+
+      RunParameters      parameters;
+      MPI_Comm           comm;
+      bool               write_files;
+      ConditionalOStream pcout;
+      TimerOutput        timer;
+      /** The output directory ("" while nothing is written). */
+      std::string directory;
     };
 
     /**
@@ -74,7 +104,7 @@ namespace rockcut
      * thrown (after summary.json records the failure).
      */
     template <int dim>
-    class Simulator
+    class Simulator : private RunFrame
     {
     public:
       /**
@@ -97,13 +127,6 @@ namespace rockcut
       /** Print the results and checks (rank 0). */
       void
       report(const RunResult &result);
-
-      RunParameters      parameters;
-      MPI_Comm           comm;
-      bool               write_files;
-      ConditionalOStream pcout;
-      TimerOutput        timer;
-      std::string        directory;
     };
 
     /** Run @p parameters in their dimension. */

@@ -53,9 +53,20 @@ namespace rockcut
       direct
     };
 
+    /** How a cutting run advances in time. */
+    enum class TimeIntegration
+    {
+      /** Load steps solved by Newton's method (solver::Simulator). */
+      quasi_static,
+      /** Explicit dynamics (the engine of include/rockcut/explicit/). */
+      explicit_dynamics
+    };
+
     /** Parameters of subsection "Solver". */
     struct SolverParameters
     {
+      /** The time integration of a cutting run. */
+      TimeIntegration time_integration = TimeIntegration::quasi_static;
       /** Newton iterations per load step before a cutback. */
       unsigned int max_newton_iterations = 30;
       /** Convergence: residual norm relative to the force scale. */

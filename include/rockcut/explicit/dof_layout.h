@@ -1,0 +1,132 @@
+// The explicit engine's view of the dofs: the MPI partition of its
+// vectors, local indices of the cells' dofs, hanging-node interpolation
+// and condensation, and the supported dofs.
+#ifndef rockcut_explicit_dof_layout_h
+#define rockcut_explicit_dof_layout_h
+
+#include <deal.II/base/partitioner.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <rockcut/solver/fe_model.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    using namespace dealii;
+
+    /** The vectors of the explicit engine: owned and ghost (relevant) dofs. */
+    using VectorType = LinearAlgebra::distributed::Vector<double>;
+
+    /**
+     * The dofs of a model as the explicit engine uses them. Vectors are
+     * LinearAlgebra::distributed::Vector on the owned and relevant dofs of
+     * the model; cells address them by local index (owned first, then
+     * ghosts). Hanging nodes follow their masters: cell values of a
+     * hanging dof are condensed onto the masters (distribute()), and after
+     * a ghost update interpolate_hanging() sets the hanging values. The
+     * supports (homogeneous Dirichlet conditions) are the model's support
+     * constraints that are not hanging nodes.
+     */
+    template <int dim>
+    class DofLayout
+    {
+    public:
+      /** Build for @p model (its owned cells, in the order of the mesh). */
+      explicit DofLayout(const solver::FEModel<dim> &model);
+
+      /** A vector on this layout, zero. */
+      void
+      reinit(VectorType &vector) const;
+
+      /** The locally owned cells, in the order the engine loops over them. */
+      const std::vector<typename DoFHandler<dim>::active_cell_iterator> &
+      cells() const
+      {
+        return owned_cells;
+      }
+
+      /** The local indices of the dofs of owned cell number @p c. */
+      const unsigned int *
+      cell_dofs(const unsigned int c) const
+      {
+        return &local_dofs[c * dofs_per_cell];
+      }
+
+      /** The local indices of a cell's dofs (any locally relevant cell). */
+      std::vector<unsigned int>
+      local_indices(
+        const typename DoFHandler<dim>::active_cell_iterator &cell) const;
+
+      /** The local index of global dof @p dof (owned or relevant). */
+      unsigned int
+      local_index(const types::global_dof_index dof) const
+      {
+        return partitioner->global_to_local(dof);
+      }
+
+      /** Whether owned cell @p c has a hanging dof. */
+      bool
+      has_hanging_dofs(const unsigned int c) const
+      {
+        return cell_has_hanging[c] != 0;
+      }
+
+      /**
+       * Add @p values of the dofs @p dofs (local indices) to @p vector,
+       * condensing values of hanging dofs onto their masters.
+       */
+      void
+      distribute(const double       *values,
+                 const unsigned int *dofs,
+                 const unsigned int  n,
+                 VectorType         &vector) const;
+
+      /** Set the hanging entries (owned and ghost) from their masters. */
+      void
+      interpolate_hanging(VectorType &vector) const;
+
+      /** Set the supported entries (owned and ghost) to zero. */
+      void
+      zero_supported(VectorType &vector) const;
+
+      /** Whether local entry @p i (owned or ghost) is supported. */
+      bool
+      is_supported(const unsigned int i) const
+      {
+        return supported_mask[i] != 0;
+      }
+
+      /** Dofs per cell. */
+      unsigned int dofs_per_cell;
+      /** For each cell dof: its support point (node) within the cell. */
+      std::vector<unsigned int> node_of_dof;
+      /** For each cell dof: its vector component. */
+      std::vector<unsigned int> component_of_dof;
+      /** Nodes (support points) per cell. */
+      unsigned int nodes_per_cell;
+
+    private:
+      std::shared_ptr<const Utilities::MPI::Partitioner>          partitioner;
+      std::vector<typename DoFHandler<dim>::active_cell_iterator> owned_cells;
+      std::vector<unsigned int>                                   local_dofs;
+      std::vector<char> cell_has_hanging;
+      /** Local index of each hanging dof and its masters (local, weight). */
+      std::vector<
+        std::pair<unsigned int, std::vector<std::pair<unsigned int, double>>>>
+        hanging;
+      /** Hanging dof local index -> position in hanging, or -1. */
+      std::vector<int>          hanging_position;
+      std::vector<unsigned int> supported;
+      /** Per local entry (owned, then ghosts): whether it is supported. */
+      std::vector<char> supported_mask;
+    };
+  } // namespace explicit_dynamics
+} // namespace rockcut
+
+#endif

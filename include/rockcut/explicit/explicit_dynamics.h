@@ -1,0 +1,293 @@
+// The explicit dynamics integrator: central differences (velocity Verlet)
+// with a lumped mass over the spatial operator, the pressure and the
+// penalty contact.
+#ifndef rockcut_explicit_explicit_dynamics_h
+#define rockcut_explicit_explicit_dynamics_h
+
+#include <rockcut/explicit/dof_layout.h>
+#include <rockcut/explicit/energy_balance.h>
+#include <rockcut/explicit/explicit_parameters.h>
+#include <rockcut/explicit/internal_force.h>
+#include <rockcut/explicit/lumped_mass.h>
+#include <rockcut/explicit/obstacle_motion.h>
+#include <rockcut/explicit/penalty_contact.h>
+#include <rockcut/explicit/pressure_load.h>
+#include <rockcut/solver/simulator.h>
+
+#include <memory>
+#include <vector>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    /**
+     * Thrown when an explicit run becomes unstable (non-finite values, a
+     * cell turned inside out) or its time step collapses; a NonConvergence,
+     * so the program exits with code 2 and studies record the case as not
+     * converged.
+     */
+    class Instability : public solver::NonConvergence
+    {
+    public:
+      using solver::NonConvergence::NonConvergence;
+    };
+
+    /** The forces and contact over the steps since the last summary. */
+    template <int dim>
+    struct IntervalSummary
+    {
+      /** Steps in the interval. */
+      unsigned int steps = 0;
+      /**
+       * Mean force of the obstacle on the rock over the interval (all
+       * ranks; N/m in 2D).
+       */
+      Tensor<1, dim> mean_force;
+      /** Steps of the interval in which some node was in contact. */
+      unsigned int contact_steps = 0;
+      /** Nodes in contact at the last step. */
+      unsigned int contact_nodes = 0;
+      /** Largest penetration in the interval, m. */
+      double max_penetration = 0;
+      /**
+       * The mean load parameter of the obstacle over the interval (where
+       * the mean force acts; 0 without a motion).
+       */
+      double mean_load_parameter = 0;
+    };
+
+    /**
+     * The explicit integrator (Belytschko, Liu & Moran, box 6.1): with the
+     * lumped mass M and the net force F^n = f_ext - f_int + f_contact at
+     * u^n,
+     *   v^(n+1/2) = v^(n-1/2) + dt^n M^-1 (F^n - alpha M v^(n-1/2)),
+     *   u^(n+1)   = u^n + dt^(n+1/2) v^(n+1/2),
+     * with dt^n the mean of the two half steps, supported and massless
+     * dofs held at rest, then the forces at u^(n+1): the stress update and
+     * internal forces (InternalForceOperator), the confining pressure on
+     * the current exposed faces (PressureLoad) and the penalty contact
+     * against the obstacle at its prescribed position (PenaltyContact).
+     * The next step is the safety factor times the smallest cell limit
+     * (times sqrt(1 - kappa/4) with contact), or the target step of the
+     * mass scaling if that is smaller. The velocity is exchanged between
+     * ranks once per step; the displacement's ghosts follow from it.
+     */
+    template <int dim>
+    class ExplicitDynamics
+    {
+    public:
+      /**
+       * The dynamics of @p model under @p law with @p density (kg/m^3)
+       * from rest at the initial stress. @p obstacle and @p motion may be null
+       * (no contact); the confining @p pressure acts on @p pressure_boundaries
+       * (and the faces erosion exposes); contact acts on @p contact_boundaries
+       * inside @p search_box with friction coefficient @p mu.
+       */
+      ExplicitDynamics(solver::FEModel<dim>               &model,
+                       const material::RockLaw            &law,
+                       const double                        density,
+                       const ExplicitParameters           &parameters,
+                       const SymmetricTensor<2, 3>        &initial_stress,
+                       const double                        pressure,
+                       const std::set<types::boundary_id> &pressure_boundaries,
+                       geometry::Obstacle<dim>            *obstacle,
+                       const ObstacleMotion<dim>          *motion,
+                       const std::set<types::boundary_id> &contact_boundaries,
+                       const BoundingBox<dim>             &search_box,
+                       const double                        mu);
+
+      /**
+       * Mass scaling, the mass, and the forces of the initial state; call
+       * once before the first step (after setting initial velocities).
+       */
+      void
+      initialize();
+
+      /** Advance one time step. Throws Instability. */
+      void
+      step();
+
+      /**
+       * After Erosion removed cells: book their elastic energy as removed,
+       * start releasing their forces (InternalForceOperator::
+       * begin_release), update the mass (update_mass(), which books the
+       * kinetic energy of the mass removed), rebuild the pressure faces and
+       * the contact candidates, and recompute the forces.
+       */
+      void
+      update_after_removal();
+
+      /**
+       * Remove the mass of cells whose release has ended and raise the
+       * mass scaling where cells fell below the target step (called every
+       * 'Erosion interval' steps).
+       */
+      void
+      update_mass();
+
+      /** Raise the mass scaling where cells fell below the target step. */
+      void
+      update_mass_scaling();
+
+      /** The forces and contact since the last call (all ranks). */
+      IntervalSummary<dim>
+      interval_summary();
+
+      /** The energies so far (all ranks; per unit width in 2D). */
+      EnergyBalance
+      energies() const;
+
+      /** The current time, s. */
+      double
+      time() const
+      {
+        return current_time;
+      }
+
+      /** The next time step, s. */
+      double
+      time_step() const
+      {
+        return next_step;
+      }
+
+      /** The smallest stable cell step at the last force evaluation, s. */
+      double
+      stable_time_step() const
+      {
+        return stable_step;
+      }
+
+      /** Time steps taken. */
+      unsigned int
+      n_steps() const
+      {
+        return steps;
+      }
+
+      /** The displacement (ghosted). */
+      const VectorType &
+      displacement() const
+      {
+        return u;
+      }
+
+      /**
+       * The velocity v^(n-1/2) (ghosted); its owned entries may be set
+       * before initialize() (the velocity at t = 0).
+       */
+      VectorType &
+      velocity()
+      {
+        return v;
+      }
+
+      /** The velocity v^(n-1/2) (ghosted). */
+      const VectorType &
+      velocity() const
+      {
+        return v;
+      }
+
+      /** The nodal masses (owned entries). */
+      const VectorType &
+      nodal_mass() const
+      {
+        return mass;
+      }
+
+      /** The layout of the vectors. */
+      const DofLayout<dim> &
+      dof_layout() const
+      {
+        return layout;
+      }
+
+      /** Where mass scaling added mass. */
+      MassScalingReport
+      mass_scaling() const
+      {
+        return lumped_mass.report(model);
+      }
+
+      /** The penalty contact (null without an obstacle). */
+      const PenaltyContact<dim> *
+      contact() const
+      {
+        return penalty.get();
+      }
+
+      /** Statistics of the last stress update (this rank). */
+      const OperatorTotals &
+      last_update() const
+      {
+        return last_totals;
+      }
+
+      /** Override the time step of the next steps (0: computed). */
+      void
+      set_fixed_time_step(const double dt)
+      {
+        fixed_step = dt;
+      }
+
+    private:
+      /**
+       * The velocity update v += dt_mean M^-1 (F - alpha M v) before the
+       * half step @p dt, with the mass-damping work of the step.
+       */
+      void
+      update_velocity(const double dt_mean, const double dt);
+
+      /** The factor sqrt(1 - kappa/4) of penalty contact (1 without). */
+      double
+      contact_factor() const;
+
+      /** Forces at the current state; with @p update the stresses too. */
+      void
+      evaluate_forces(const bool update, const Tensor<1, dim> &motion);
+
+      /** The next step from the cells' limits; throws if unstable. */
+      void
+      choose_next_step();
+
+      solver::FEModel<dim>                &model;
+      ExplicitParameters                   parameters;
+      DofLayout<dim>                       layout;
+      LumpedMass<dim>                      lumped_mass;
+      InternalForceOperator<dim>           internal;
+      PressureLoad<dim>                    pressure_load;
+      std::unique_ptr<PenaltyContact<dim>> penalty;
+      geometry::Obstacle<dim>             *obstacle;
+      const ObstacleMotion<dim>           *motion;
+      VectorType         u, v, du, zero, force, mass, inverse_mass;
+      double             current_time = 0;
+      double             last_step    = 0;
+      double             next_step    = 0;
+      double             first_step   = 0;
+      double             stable_step  = 0;
+      double             fixed_step   = 0;
+      unsigned int       steps        = 0;
+      Tensor<1, dim>     contact_force;
+      OperatorTotals     last_totals;
+      EnergyBalance      energy;
+      ContactTotals<dim> last_contact;
+      Tensor<1, dim>     interval_force;
+      std::vector<char>  interval_contact;
+      double             interval_penetration = 0;
+      double             interval_load        = 0;
+      /** The eroded flags the mass and the surfaces were last built for. */
+      std::vector<char> known_eroded;
+
+      /**
+       * Reassemble the mass; returns half the sum over the owned dofs of
+       * the mass change times the squared velocity (J).
+       */
+      double
+      reassemble_mass();
+    };
+  } // namespace explicit_dynamics
+} // namespace rockcut
+
+#endif

@@ -1,0 +1,72 @@
+// Parameters of the explicit dynamics engine (subsection "Solver/Explicit").
+#ifndef rockcut_explicit_explicit_parameters_h
+#define rockcut_explicit_explicit_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace rockcut
+{
+  /**
+   * The explicit dynamics engine of 'Solver/Time integration = explicit'
+   * (doc/explicit.md). The namespace is not called 'explicit', a C++
+   * keyword.
+   */
+  namespace explicit_dynamics
+  {
+    using namespace dealii;
+
+    /** Parameters of subsection "Solver/Explicit". */
+    struct ExplicitParameters
+    {
+      /**
+       * The time step is this fraction of the stable limit (the smallest
+       * element limit 2/omega_e, reduced for bulk viscosity and penalty
+       * contact). Values above 1 are accepted by this struct (tests of the
+       * limit) but not by the parameter file.
+       */
+      double safety_factor = 0.9;
+      /**
+       * Target time step of the selective mass scaling in s: cells whose
+       * stable step is below it get their density raised until it is
+       * reached (0: no mass scaling).
+       */
+      double target_time_step = 0;
+      /** Duration of the smooth start and stop of the obstacle, s. */
+      double ramp_time = 5e-4;
+      /** Linear bulk viscosity coefficient (LS-DYNA's Q2). */
+      double linear_viscosity = 0.06;
+      /** Quadratic bulk viscosity coefficient (LS-DYNA's Q1). */
+      double quadratic_viscosity = 1.5;
+      /** Mass-proportional damping coefficient alpha in 1/s. */
+      double mass_damping = 0;
+      /**
+       * Penalty stiffness of a contact node as a fraction kappa of
+       * m/dt^2 (m its lumped mass, dt the time step).
+       */
+      double contact_stiffness = 1;
+      /**
+       * Duration over which an eroded cell's force is released, s (0: at
+       * once); its mass goes when the release ends.
+       */
+      double release_time = 0;
+      /** Time steps between two force records (and energy rows). */
+      unsigned int output_interval = 50;
+      /** Time steps between two failure checks (erosion). */
+      unsigned int erosion_interval = 10;
+      /**
+       * The run stops when the time step falls below this fraction of the
+       * first one (a collapsing cell).
+       */
+      double minimum_time_step_fraction = 1e-3;
+
+      /** Declare the entries of subsection "Solver/Explicit". */
+      static void
+      declare(ParameterHandler &prm);
+      /** Read the entries of subsection "Solver/Explicit". */
+      void
+      parse(ParameterHandler &prm);
+    };
+  } // namespace explicit_dynamics
+} // namespace rockcut
+
+#endif

@@ -1,0 +1,125 @@
+// The cutting run of 'Solver/Time integration = explicit': the model of
+// the quasi-static run advanced by the explicit integrator, with erosion,
+// the force records, energy.csv, visualization and the results.
+#ifndef rockcut_explicit_explicit_run_h
+#define rockcut_explicit_explicit_run_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+
+#include <rockcut/explicit/explicit_dynamics.h>
+#include <rockcut/material/rock_law.h>
+#include <rockcut/parameters/run_parameters.h>
+#include <rockcut/postprocess/results.h>
+#include <rockcut/postprocess/visualization.h>
+#include <rockcut/solver/erosion.h>
+#include <rockcut/solver/fe_model.h>
+#include <rockcut/solver/simulator.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    /**
+     * Everything an explicit run holds on the mesh of one refinement
+     * cycle: the obstacle and its path, the model (FEModel: mesh, dofs,
+     * history, eroded flags), the rock law, the erosion, the prescribed
+     * motion and the integrator.
+     */
+    template <int dim>
+    struct ExplicitCycle
+    {
+      /** Build for @p p on @p comm with @p cycle extra refinements. */
+      ExplicitCycle(const RunParameters &p,
+                    const MPI_Comm       comm,
+                    const unsigned int   cycle);
+
+      std::unique_ptr<geometry::Obstacle<dim>> obstacle;
+      geometry::ObstaclePath<dim>              path;
+      solver::FEModel<dim>                     model;
+      material::RockLaw                        law;
+      solver::Erosion<dim>                     erosion;
+      ObstacleMotion<dim>                      motion;
+      ExplicitDynamics<dim>                    dynamics;
+    };
+
+    /** What the records of an explicit run add to its StepRecords. */
+    struct ExplicitRecord
+    {
+      /** Time, s. */
+      double time = 0;
+      /** Time steps taken so far. */
+      unsigned int steps = 0;
+      /** The energies so far (in 2D times the sample width), J. */
+      EnergyBalance energy;
+      /** Steps of the record's interval, and those with contact. */
+      unsigned int interval_steps = 0, contact_steps = 0;
+      /** The time step at the record, s. */
+      double time_step = 0;
+    };
+
+    /**
+     * Runs the cutting history of a parameter set with explicit dynamics
+     * (doc/explicit.md): the obstacle moves along its path at 'Loading/
+     * Cutter speed'; every 'Solver/Explicit/Erosion interval' steps failed
+     * cells are eroded; every 'Output interval' steps a force record (the
+     * interval's mean forces) goes to forces.csv and the energies to
+     * energy.csv. The results are those of the quasi-static Simulator
+     * (steady window, MSE, aggressiveness, force angle, self-checks,
+     * summary.json) plus the energy balance, the kinetic-to-internal ratio
+     * over the steady window (the quasi-static acceptance), the contact
+     * duty and the mass scaling.
+     */
+    template <int dim>
+    class ExplicitSimulator : private solver::RunFrame
+    {
+    public:
+      /** Set up for @p parameters on @p comm (files only if asked). */
+      ExplicitSimulator(const RunParameters &parameters,
+                        const MPI_Comm       comm,
+                        const bool           write_files = true);
+
+      /** Run all cycles and return the results. Throws Instability. */
+      solver::RunResult
+      run();
+
+    private:
+      /** Run the path on the mesh of refinement cycle @p cycle. */
+      void
+      run_cycle(const unsigned int cycle, solver::RunResult &result);
+
+      /** Advance to the end of the motion, recording on the way. */
+      void
+      advance(ExplicitCycle<dim> &c, solver::RunResult &result);
+
+      /** Erode failed cells and update the integrator (every N steps). */
+      void
+      erode(ExplicitCycle<dim> &c);
+
+      /** Record the interval just finished. */
+      void
+      record(ExplicitCycle<dim> &c, solver::RunResult &result);
+
+      /** Write visualization output for the latest record. */
+      void
+      visualize(ExplicitCycle<dim> &c, const unsigned int record_number);
+
+      std::vector<ExplicitRecord>                      records;
+      std::unique_ptr<postprocess::ForcesFile>         forces_file;
+      std::unique_ptr<EnergyFile>                      energy_file;
+      std::unique_ptr<postprocess::Visualization<dim>> visualization;
+    };
+
+    /** Run @p parameters with explicit dynamics in their dimension. */
+    solver::RunResult
+    run_explicit(const RunParameters &parameters,
+                 const MPI_Comm       comm,
+                 const bool           write_files = true);
+  } // namespace explicit_dynamics
+} // namespace rockcut
+
+#endif

@@ -1,0 +1,71 @@
+// What the run engines share about the cut: the box the obstacle sweeps,
+// the nominal cut area and the components of the force on the obstacle.
+#ifndef rockcut_solver_cut_metrics_h
+#define rockcut_solver_cut_metrics_h
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/tensor.h>
+
+#include <rockcut/geometry/obstacle.h>
+#include <rockcut/geometry/obstacle_setup.h>
+#include <rockcut/parameters/run_parameters.h>
+#include <rockcut/postprocess/results.h>
+
+namespace rockcut
+{
+  namespace solver
+  {
+    using namespace dealii;
+
+    /**
+     * The box the obstacle sweeps over its whole path (load parameters 0,
+     * 1 and 2), enlarged by @p margin on every side. The obstacle is left
+     * at the start of the path.
+     */
+    template <int dim>
+    BoundingBox<dim>
+    swept_box(geometry::Obstacle<dim>           &obstacle,
+              const geometry::ObstaclePath<dim> &path,
+              const double                       margin);
+
+    /**
+     * The nominal cut area: in 2D the depth of cut times the sample width;
+     * in 3D the cross-section of the cutter below the original surface,
+     * chamfer included, the integral over the height h above the lowest
+     * point of the cutter's width there (0 for other obstacles).
+     */
+    template <int dim>
+    double
+    nominal_cut_area(const RunParameters &p);
+
+    /** Cutting, normal and lateral force on the obstacle, N. */
+    struct ObstacleForces
+    {
+      double cutting = 0, normal = 0, lateral = 0;
+    };
+
+    /**
+     * The components of @p force, the force the obstacle exerts on the
+     * rock summed over all ranks (per unit width in 2D): Fc along the cut
+     * direction of @p path, Fn downwards and Fl lateral (3D), in 2D times
+     * the sample width of @p p.
+     */
+    template <int dim>
+    ObstacleForces
+    force_components(const Tensor<1, dim>              &force,
+                     const geometry::ObstaclePath<dim> &path,
+                     const RunParameters               &p);
+
+    /**
+     * Set the load parameter @p t of @p record and the obstacle's position
+     * there on @p path: x of the lowest point, cut distance and depth.
+     */
+    template <int dim>
+    void
+    set_position(postprocess::StepRecord           &record,
+                 const geometry::ObstaclePath<dim> &path,
+                 const double                       t);
+  } // namespace solver
+} // namespace rockcut
+
+#endif

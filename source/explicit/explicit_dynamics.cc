@@ -1,0 +1,364 @@
+#include <deal.II/base/mpi.h>
+
+#include <rockcut/explicit/explicit_dynamics.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    namespace
+    {
+      /** The number of local entries (owned and ghost) of @p vector. */
+      unsigned int
+      n_local(const VectorType &vector)
+      {
+        return vector.locally_owned_size() +
+               vector.get_partitioner()->n_ghost_indices();
+      }
+    } // namespace
+
+    template <int dim>
+    ExplicitDynamics<dim>::ExplicitDynamics(
+      solver::FEModel<dim>               &model,
+      const material::RockLaw            &law,
+      const double                        density,
+      const ExplicitParameters           &parameters,
+      const SymmetricTensor<2, 3>        &initial_stress,
+      const double                        pressure,
+      const std::set<types::boundary_id> &pressure_boundaries,
+      geometry::Obstacle<dim>            *obstacle,
+      const ObstacleMotion<dim>          *motion,
+      const std::set<types::boundary_id> &contact_boundaries,
+      const BoundingBox<dim>             &search_box,
+      const double                        mu)
+      : model(model)
+      , parameters(parameters)
+      , layout(model)
+      , lumped_mass(model, layout, density)
+      , internal(model, layout, lumped_mass, law, initial_stress, parameters)
+      , pressure_load(model, layout, pressure_boundaries, pressure)
+      , obstacle(obstacle)
+      , motion(motion)
+      , known_eroded(model.eroded)
+    {
+      if (obstacle != nullptr)
+        penalty =
+          std::make_unique<PenaltyContact<dim>>(model,
+                                                layout,
+                                                contact_boundaries,
+                                                search_box,
+                                                parameters.contact_stiffness,
+                                                mu);
+      for (VectorType *vector :
+           {&u, &v, &du, &zero, &force, &mass, &inverse_mass})
+        layout.reinit(*vector);
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::contact_factor() const
+    {
+      return penalty ? std::sqrt(1 - parameters.contact_stiffness / 4) : 1.0;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::initialize()
+    {
+      if (obstacle != nullptr && motion != nullptr)
+        obstacle->set_translation(motion->translation(0));
+      update_mass_scaling();
+      lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
+      layout.zero_supported(v);
+      v.update_ghost_values();
+      layout.interpolate_hanging(v);
+      // The first step's stiffness and the start of the collapse check
+      // come from the cells' limits of the reference configuration.
+      double local = std::numeric_limits<double>::max();
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        if (!model.is_eroded(layout.cells()[c]))
+          local = std::min(local, internal.cell_time_step(c));
+      last_totals.stable_time_step = local;
+      choose_next_step();
+      last_step = next_step;
+      evaluate_forces(true, Tensor<1, dim>());
+      energy         = EnergyBalance();
+      contact_force  = last_contact.force;
+      interval_force = Tensor<1, dim>();
+      interval_contact.clear();
+      interval_penetration = 0;
+      interval_load        = 0;
+      choose_next_step();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_velocity(const double dt_mean,
+                                           const double dt)
+    {
+      const double alpha = parameters.mass_damping;
+      double       work  = 0;
+      for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+        {
+          const double m_inverse = inverse_mass.local_element(i);
+          const double v_old     = v.local_element(i);
+          const double v_new =
+            m_inverse > 0 ?
+              v_old +
+                dt_mean * (force.local_element(i) * m_inverse - alpha * v_old) :
+              0.0;
+          if (alpha > 0 && m_inverse > 0)
+            work += 0.5 * alpha * (v_old + v_new) * v_new * dt / m_inverse;
+          v.local_element(i) = v_new;
+        }
+      energy.damping += work;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::step()
+    {
+      const double dt      = next_step;
+      const double dt_mean = steps == 0 ? 0.5 * dt : 0.5 * (last_step + dt);
+      layout.zero_supported(force);
+      update_velocity(dt_mean, dt);
+      v.update_ghost_values();
+      layout.interpolate_hanging(v);
+      for (unsigned int i = 0; i < n_local(v); ++i)
+        {
+          du.local_element(i) = dt * v.local_element(i);
+          u.local_element(i) += du.local_element(i);
+        }
+      current_time += dt;
+      last_step = dt;
+      ++steps;
+      Tensor<1, dim> motion_step;
+      if (obstacle != nullptr && motion != nullptr)
+        {
+          const Tensor<1, dim> next = motion->translation(current_time);
+          motion_step               = next - obstacle->translation();
+          obstacle->set_translation(next);
+        }
+      evaluate_forces(true, motion_step);
+      choose_next_step();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::evaluate_forces(const bool            update,
+                                           const Tensor<1, dim> &motion_step)
+    {
+      force                          = 0;
+      const VectorType    &increment = update ? du : zero;
+      const OperatorTotals totals =
+        internal.apply(u, increment, last_step, current_time, update, force);
+      if (update)
+        {
+          last_totals = totals;
+          energy.internal_work += totals.internal_work;
+          energy.viscous += totals.viscous_work;
+        }
+      const double factor =
+        motion != nullptr ? motion->pressure_factor(current_time) : 1.0;
+      energy.pressure_work += pressure_load.apply(u, increment, factor, force);
+      force.compress(VectorOperation::add);
+      if (!penalty)
+        return;
+      last_contact = penalty->apply(u,
+                                    increment,
+                                    *obstacle,
+                                    update ? motion_step : Tensor<1, dim>(),
+                                    mass,
+                                    last_step,
+                                    force);
+      energy.friction += last_contact.friction_work;
+      if (update)
+        {
+          energy.cutter_work +=
+            0.5 * (contact_force + last_contact.force) * motion_step;
+          interval_force += last_contact.force;
+          if (motion != nullptr)
+            interval_load += motion->load_parameter(current_time);
+          interval_contact.push_back(last_contact.n_contact > 0 ? 1 : 0);
+          interval_penetration =
+            std::max(interval_penetration, last_contact.max_penetration);
+        }
+      contact_force = last_contact.force;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::choose_next_step()
+    {
+      const double local =
+        last_totals.healthy ? last_totals.stable_time_step : -1.0;
+      stable_step = Utilities::MPI::min(local, model.comm);
+      std::ostringstream where;
+      where << std::setprecision(4) << "explicit step " << steps
+            << " at t = " << current_time << " s: ";
+      if (!(stable_step > 0) || !std::isfinite(stable_step))
+        {
+          where << "the solution is no longer finite or a cell has turned "
+                   "inside out (the run is unstable; last time step "
+                << last_step
+                << " s); lower 'Solver/Explicit/Time step safety factor' or "
+                   "'Contact stiffness factor', or raise the bulk viscosity";
+          throw Instability(where.str());
+        }
+      double dt = parameters.safety_factor * contact_factor() * stable_step;
+      if (parameters.target_time_step > 0)
+        dt = std::min(dt, parameters.target_time_step);
+      if (fixed_step > 0)
+        dt = fixed_step;
+      if (first_step == 0)
+        first_step = dt;
+      if (dt < parameters.minimum_time_step_fraction * first_step)
+        {
+          where << "the time step collapsed to " << dt
+                << " s, below 'Solver/Explicit/Minimum time step fraction' "
+                   "times the first step "
+                << first_step
+                << " s (a cell is collapsing); refine the mesh, enable "
+                   "erosion or raise the bulk viscosity";
+          throw Instability(where.str());
+        }
+      next_step = dt;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::reassemble_mass()
+    {
+      const VectorType old_mass = mass;
+      lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
+      double change = 0;
+      for (unsigned int i = 0; i < mass.locally_owned_size(); ++i)
+        change += 0.5 * (mass.local_element(i) - old_mass.local_element(i)) *
+                  v.local_element(i) * v.local_element(i);
+      return change;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_mass_scaling()
+    {
+      if (parameters.target_time_step <= 0)
+        return;
+      const double limit  = parameters.safety_factor * contact_factor();
+      unsigned int raised = 0;
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        {
+          if (model.is_eroded(layout.cells()[c]))
+            continue;
+          const double dt = limit * internal.cell_time_step(c);
+          if (dt < parameters.target_time_step)
+            {
+              const double ratio = parameters.target_time_step / dt;
+              raised += lumped_mass.raise_scaling(
+                c, lumped_mass.scaling(c) * ratio * ratio * (1 + 1e-12));
+            }
+        }
+      if (Utilities::MPI::max(raised, model.comm) > 0)
+        energy.mass_scaling_work += reassemble_mass();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_mass()
+    {
+      if (Utilities::MPI::max(internal.finish_releases(), model.comm) > 0)
+        energy.removed_kinetic -= reassemble_mass();
+      update_mass_scaling();
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_after_removal()
+    {
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        {
+          const unsigned int index = layout.cells()[c]->active_cell_index();
+          if (model.eroded[index] && !known_eroded[index])
+            {
+              energy.removed_elastic += internal.elastic_energy(c, u);
+              internal.begin_release(c, current_time);
+            }
+        }
+      known_eroded = model.eroded;
+      update_mass();
+      pressure_load.rebuild();
+      // The penalty springs of nodes the removal takes out of contact (or
+      // whose stiffness falls with their mass) go with the removed cells.
+      const double springs = penalty ? penalty->spring_energy() : 0.0;
+      if (penalty)
+        penalty->rebuild();
+      evaluate_forces(false, Tensor<1, dim>());
+      if (penalty)
+        energy.removed_springs += springs - penalty->spring_energy();
+    }
+
+    template <int dim>
+    IntervalSummary<dim>
+    ExplicitDynamics<dim>::interval_summary()
+    {
+      const MPI_Comm       comm = model.comm;
+      IntervalSummary<dim> summary;
+      summary.steps = interval_contact.size();
+      const std::vector<unsigned int> local(interval_contact.begin(),
+                                            interval_contact.end());
+      std::vector<unsigned int>       flags(local.size());
+      if (!local.empty())
+        Utilities::MPI::max(local, comm, flags);
+      for (const unsigned int flag : flags)
+        summary.contact_steps += flag;
+      summary.mean_force = Utilities::MPI::sum(interval_force, comm) /
+                           double(std::max(summary.steps, 1u));
+      summary.contact_nodes = Utilities::MPI::sum(last_contact.n_contact, comm);
+      summary.max_penetration = Utilities::MPI::max(interval_penetration, comm);
+      summary.mean_load_parameter = interval_load / std::max(summary.steps, 1u);
+      interval_force              = Tensor<1, dim>();
+      interval_contact.clear();
+      interval_penetration = 0;
+      interval_load        = 0;
+      return summary;
+    }
+
+    template <int dim>
+    EnergyBalance
+    ExplicitDynamics<dim>::energies() const
+    {
+      // The shadow kinetic energy of central differences at the current
+      // integer step, 1/2 v^(n-1/2) . M v^(n+1/2), with v^(n+1/2) from the
+      // forces just computed: with the trapezoidal works it is the energy
+      // the scheme conserves exactly for a linear system.
+      EnergyBalance local   = energy;
+      const double  dt_mean = 0.5 * (last_step + next_step);
+      const double  alpha   = parameters.mass_damping;
+      local.kinetic         = 0;
+      for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+        {
+          const double m_inverse = inverse_mass.local_element(i);
+          if (!(m_inverse > 0) || layout.is_supported(i))
+            continue;
+          const double v_old = v.local_element(i);
+          const double v_new =
+            v_old +
+            dt_mean * (force.local_element(i) * m_inverse - alpha * v_old);
+          local.kinetic += 0.5 * v_old * v_new / m_inverse;
+        }
+      local.elastic = 0;
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        if (!model.is_eroded(layout.cells()[c]))
+          local.elastic += internal.elastic_energy(c, u);
+      local.contact_springs = penalty ? penalty->spring_energy() : 0.0;
+      return local.sum(model.comm);
+    }
+
+    template class ExplicitDynamics<2>;
+    template class ExplicitDynamics<3>;
+  } // namespace explicit_dynamics
+} // namespace rockcut

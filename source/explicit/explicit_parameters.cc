@@ -1,0 +1,156 @@
+#include <rockcut/explicit/explicit_parameters.h>
+#include <rockcut/parameters/declare_entry.h>
+#include <rockcut/parameters/units.h>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    using units::Quantity;
+    using units::QuantityPattern;
+
+    namespace
+    {
+      /** Declare the entries of the time step and the mass scaling. */
+      void
+      declare_time_step(ParameterHandler &prm)
+      {
+        declare_entry(
+          prm,
+          "Time step safety factor",
+          "0.9",
+          QuantityPattern(Quantity::dimensionless, 0, 1, true),
+          "The time step is this fraction of the stable limit: the smallest "
+          "element limit 2/omega_e (omega_e the largest eigenfrequency of a "
+          "cell with its lumped mass and elastic stiffness on its current "
+          "shape), reduced for the bulk viscosity and the penalty contact "
+          "(doc/explicit.md). Dimensionless.");
+        declare_entry(
+          prm,
+          "Target time step",
+          "0 s",
+          QuantityPattern(Quantity::time, 0, 1),
+          "Selective mass scaling: every cell whose stable step (times the "
+          "safety factor) is below this value gets its density raised until "
+          "it reaches it; the added mass is reported in % of the total and "
+          "where. 0 switches mass scaling off. Unit: time (s, ms, us; a bare "
+          "number is s).");
+        declare_entry(
+          prm,
+          "Minimum time step fraction",
+          "1e-3",
+          QuantityPattern(Quantity::dimensionless, 0, 1, true),
+          "The run stops with an error when the time step falls below this "
+          "fraction of the first step (a cell collapsing). Dimensionless.");
+      }
+
+      /** Declare the entries of the damping, the contact and the output. */
+      void
+      declare_damping_and_output(ParameterHandler &prm)
+      {
+        declare_entry(prm,
+                      "Linear bulk viscosity",
+                      "0.06",
+                      QuantityPattern(Quantity::dimensionless, 0, 10),
+                      "Coefficient Q_l of the bulk viscosity q = rho l (Q_q "
+                      "l d^2 - Q_l c d) for a volumetric strain rate d < 0 "
+                      "(LS-DYNA's Q2, default 0.06). Dimensionless.");
+        declare_entry(prm,
+                      "Quadratic bulk viscosity",
+                      "1.5",
+                      QuantityPattern(Quantity::dimensionless, 0, 10),
+                      "Coefficient Q_q of the bulk viscosity (LS-DYNA's Q1, "
+                      "default 1.5). Dimensionless.");
+        declare_entry(prm,
+                      "Mass damping",
+                      "0 1/s",
+                      QuantityPattern(Quantity::rate, 0, 1e9),
+                      "Mass-proportional damping: every node feels the force "
+                      "-alpha m v. 0 switches it off. Unit: rate (1/s; a bare "
+                      "number is 1/s).");
+        declare_entry(
+          prm,
+          "Contact stiffness factor",
+          "1",
+          QuantityPattern(Quantity::dimensionless, 0, 2, true),
+          "Penalty stiffness of a contact node as the fraction kappa of m/dt^2 "
+          "(m its lumped, mass-scaled mass, dt the time step); the time step "
+          "is reduced by sqrt(1 - kappa/4) to stay stable (doc/explicit.md). "
+          "Dimensionless.");
+        declare_entry(prm,
+                      "Ramp time",
+                      "0.5 ms",
+                      QuantityPattern(Quantity::time, 0, 1e3),
+                      "The obstacle starts and stops each phase of its path "
+                      "(indentation, cut) with a smooth speed ramp of this "
+                      "duration; without geostatic initial stress the "
+                      "confining pressure is ramped up over it first. Unit: "
+                      "time.");
+        declare_entry(
+          prm,
+          "Release time",
+          "0 s",
+          QuantityPattern(Quantity::time, 0, 1),
+          "An eroded cell's force is released over this time with the smooth "
+          "ramp (its stress, still from the rock law, is scaled from 1 to 0) "
+          "instead of at once; its mass goes when the release ends. The "
+          "exposed faces carry the pressure and the contact from the removal "
+          "on. 0: at once. Unit: time.");
+        declare_entry(prm,
+                      "Output interval",
+                      "50",
+                      Patterns::Integer(1, 1000000000),
+                      "Time steps between two rows of forces.csv and "
+                      "energy.csv; the forces of a row are the means over "
+                      "its interval. 'Output/Visualization interval' counts "
+                      "these rows. No unit.");
+        declare_entry(prm,
+                      "Erosion interval",
+                      "10",
+                      Patterns::Integer(1, 1000000000),
+                      "Time steps between two failure checks of the cells "
+                      "(Erosion); the mass, the contact candidates and the "
+                      "pressure faces are rebuilt after a removal. No unit.");
+      }
+    } // namespace
+
+    void
+    ExplicitParameters::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      prm.enter_subsection("Explicit");
+      declare_time_step(prm);
+      declare_damping_and_output(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+    void
+    ExplicitParameters::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      prm.enter_subsection("Explicit");
+      const auto number = [&](const char *name, const Quantity quantity) {
+        return units::parse_quantity(prm.get(name), quantity);
+      };
+      safety_factor =
+        number("Time step safety factor", Quantity::dimensionless);
+      target_time_step = number("Target time step", Quantity::time);
+      minimum_time_step_fraction =
+        number("Minimum time step fraction", Quantity::dimensionless);
+      linear_viscosity =
+        number("Linear bulk viscosity", Quantity::dimensionless);
+      quadratic_viscosity =
+        number("Quadratic bulk viscosity", Quantity::dimensionless);
+      mass_damping = number("Mass damping", Quantity::rate);
+      contact_stiffness =
+        number("Contact stiffness factor", Quantity::dimensionless);
+      ramp_time        = number("Ramp time", Quantity::time);
+      release_time     = number("Release time", Quantity::time);
+      output_interval  = prm.get_integer("Output interval");
+      erosion_interval = prm.get_integer("Erosion interval");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+  } // namespace explicit_dynamics
+} // namespace rockcut

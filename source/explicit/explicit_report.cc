@@ -1,0 +1,217 @@
+#include <rockcut/explicit/explicit_report.h>
+#include <rockcut/parameters/units.h>
+#include <rockcut/postprocess/run_report.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    using postprocess::rounded;
+    using units::format_quantity;
+    using units::Quantity;
+
+    template <int dim>
+    void
+    print_explicit_header(ConditionalOStream          &out,
+                          const RunParameters         &p,
+                          const ExplicitDynamics<dim> &dynamics,
+                          const ObstacleMotion<dim>   &motion)
+    {
+      const ExplicitParameters &e    = p.explicit_solver;
+      const MassScalingReport   mass = dynamics.mass_scaling();
+      const double steps             = motion.end_time() / dynamics.time_step();
+      out << "explicit: time step " << rounded(dynamics.time_step())
+          << " s (safety " << rounded(e.safety_factor)
+          << " x smallest cell limit " << rounded(dynamics.stable_time_step())
+          << " s";
+      if (e.target_time_step > 0)
+        out << ", mass scaling target " << rounded(e.target_time_step) << " s";
+      out << "), speed "
+          << format_quantity(p.loading.cutter_speed, Quantity::velocity)
+          << ", duration " << rounded(motion.end_time()) << " s";
+      if (!p.output.test_output)
+        out << ", about " << std::lround(steps) << " steps";
+      out << std::endl;
+      if (e.target_time_step > 0)
+        {
+          const auto box = mass.region.get_boundary_points();
+          out << "mass scaling: " << rounded(mass.added_percent())
+              << " % of the mass added to " << mass.scaled_cells
+              << " cells (largest factor " << rounded(mass.largest_factor)
+              << ")";
+          if (mass.scaled_cells > 0)
+            out << " in x " << rounded(box.first[0] * 1e3) << " to "
+                << rounded(box.second[0] * 1e3) << " mm, y "
+                << rounded(box.first[1] * 1e3) << " to "
+                << rounded(box.second[1] * 1e3) << " mm";
+          out << std::endl;
+        }
+    }
+
+    void
+    print_explicit_record(ConditionalOStream            &out,
+                          const RunParameters           &p,
+                          const postprocess::StepRecord &r,
+                          const ExplicitRecord          &x)
+    {
+      if (p.output.test_output)
+        return;
+      const double internal = x.energy.internal();
+      out << "record " << std::setw(5) << r.step << "  t " << std::setw(10)
+          << std::setprecision(4) << x.time << " s  steps " << std::setw(8)
+          << x.steps << "  x " << std::fixed << std::setprecision(4)
+          << r.cutter_x * 1e3 << " mm  depth " << r.depth * 1e3 << " mm"
+          << std::defaultfloat << "  Fc " << std::setprecision(5)
+          << r.cutting_force << " N  Fn " << r.normal_force << " N  contact "
+          << r.active_set_size << "  KE/IE " << std::setprecision(3)
+          << (internal != 0 ? x.energy.kinetic / internal : 0.0) << "  balance "
+          << x.energy.error() << std::endl;
+    }
+
+    namespace
+    {
+      /** The indices of the records inside the steady window. */
+      std::vector<unsigned int>
+      window_records(const solver::RunResult &result)
+      {
+        std::vector<unsigned int> indices;
+        const auto               &w = result.window;
+        for (unsigned int k = 0; k < result.steps.size(); ++k)
+          {
+            const auto &s = result.steps[k];
+            if (s.time > 1 && s.cut_distance >= w.start - 1e-12 &&
+                s.cut_distance <= w.end + 1e-12)
+              indices.push_back(k);
+          }
+        // Without a cut phase the window is the last record, as in
+        // postprocess::steady_window().
+        if (indices.empty() && !result.steps.empty())
+          indices.push_back(result.steps.size() - 1);
+        return indices;
+      }
+
+      /** The window's figures: kinetic ratio, balance error, duty. */
+      struct WindowFigures
+      {
+        double kinetic_ratio = 0, balance_error = 0, contact_duty = 0;
+      };
+
+      WindowFigures
+      window_figures(const solver::RunResult           &result,
+                     const std::vector<ExplicitRecord> &records)
+      {
+        WindowFigures f;
+        unsigned int  steps = 0, contact = 0;
+        for (const unsigned int k : window_records(result))
+          {
+            const EnergyBalance &e = records[k].energy;
+            f.kinetic_ratio =
+              std::max(f.kinetic_ratio,
+                       std::abs(e.kinetic) /
+                         std::max(std::abs(e.internal()), 1e-300));
+            if (std::isfinite(e.error()))
+              f.balance_error = std::max(f.balance_error, e.error());
+            steps += records[k].interval_steps;
+            contact += records[k].contact_steps;
+          }
+        f.contact_duty = steps > 0 ? double(contact) / steps : 0;
+        return f;
+      }
+    } // namespace
+
+    void
+    add_explicit_results(const RunParameters               &p,
+                         const std::vector<ExplicitRecord> &records,
+                         const MassScalingReport           &mass,
+                         solver::RunResult                 &result)
+    {
+      if (records.empty())
+        return;
+      const WindowFigures  window        = window_figures(result, records);
+      const EnergyBalance &e             = records.back().energy;
+      double               smallest_step = std::numeric_limits<double>::max();
+      for (const ExplicitRecord &r : records)
+        smallest_step = std::min(smallest_step, r.time_step);
+      result.metrics = {
+        {"energy_balance_error", e.error()},
+        {"energy_balance_error_window_max", window.balance_error},
+        {"kinetic_to_internal_ratio", window.kinetic_ratio},
+        {"contact_duty", window.contact_duty},
+        {"cutter_work_J", e.cutter_work},
+        {"pressure_work_J", e.pressure_work},
+        {"mass_scaling_work_J", e.mass_scaling_work},
+        {"kinetic_energy_J", e.kinetic},
+        {"internal_energy_J", e.internal()},
+        {"elastic_energy_J", e.elastic},
+        {"viscous_energy_J", e.viscous + e.damping},
+        {"friction_energy_J", e.friction},
+        {"contact_spring_energy_J", e.contact_springs},
+        {"removed_energy_J", e.removed()},
+        {"explicit_time_steps", double(records.back().steps)},
+        {"final_time_s", records.back().time},
+        {"time_step_first_s", records.front().time_step},
+        {"time_step_smallest_s", smallest_step},
+        {"cutter_speed_m_per_s", p.loading.cutter_speed},
+        {"mass_scaling_target_s", p.explicit_solver.target_time_step},
+        {"added_mass_percent", mass.added_percent()},
+        {"mass_scaled_cells", double(mass.scaled_cells)},
+        {"mass_scaling_largest_factor", mass.largest_factor}};
+      result.checks.push_back(
+        {"quasi-static: kinetic / internal energy over the steady window",
+         window.kinetic_ratio,
+         0.05,
+         window.kinetic_ratio <= 0.05});
+      if (std::abs(e.external()) > 0)
+        result.checks.push_back(
+          {"energy balance closes (imbalance / external work)",
+           e.error(),
+           0.02,
+           e.error() <= 0.02});
+    }
+
+    double
+    metric(const solver::RunResult &result, const std::string &key)
+    {
+      for (const auto &m : result.metrics)
+        if (m.first == key)
+          return m.second;
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+
+    void
+    print_explicit_results(ConditionalOStream      &out,
+                           const RunParameters     &p,
+                           const solver::RunResult &result)
+    {
+      if (result.metrics.empty())
+        return;
+      out << "energy balance error "
+          << rounded(metric(result, "energy_balance_error")) << " (window max "
+          << rounded(metric(result, "energy_balance_error_window_max"))
+          << "), kinetic/internal "
+          << rounded(metric(result, "kinetic_to_internal_ratio"))
+          << ", contact duty " << rounded(metric(result, "contact_duty"))
+          << std::endl;
+      if (!p.output.test_output)
+        out << metric(result, "explicit_time_steps") << " time steps, "
+            << "smallest " << metric(result, "time_step_smallest_s")
+            << " s, added mass " << metric(result, "added_mass_percent") << " %"
+            << std::endl;
+    }
+
+    template void
+    print_explicit_header<2>(ConditionalOStream &,
+                             const RunParameters &,
+                             const ExplicitDynamics<2> &,
+                             const ObstacleMotion<2> &);
+    template void
+    print_explicit_header<3>(ConditionalOStream &,
+                             const RunParameters &,
+                             const ExplicitDynamics<3> &,
+                             const ObstacleMotion<3> &);
+  } // namespace explicit_dynamics
+} // namespace rockcut

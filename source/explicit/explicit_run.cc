@@ -1,0 +1,304 @@
+#include <deal.II/base/utilities.h>
+
+#include <rockcut/explicit/explicit_report.h>
+#include <rockcut/explicit/explicit_run.h>
+#include <rockcut/geometry/refinement_zones.h>
+#include <rockcut/material/rock_material.h>
+#include <rockcut/postprocess/output_directory.h>
+#include <rockcut/postprocess/run_report.h>
+#include <rockcut/solver/cut_metrics.h>
+#include <rockcut/solver/engine_registry.h>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    namespace
+    {
+      /** The groove band of the refinement: where cells may erode. */
+      template <int dim>
+      BoundingBox<dim>
+      groove_band(const RunParameters               &p,
+                  const geometry::ObstaclePath<dim> &path,
+                  const geometry::Obstacle<dim>     &obstacle)
+      {
+        return geometry::make_refinement_zones(p.refinement, path, obstacle)
+          .front()
+          .box;
+      }
+
+      /** The explicit engine registered for 'Solver/Time integration'. */
+      const bool registered = solver::register_cutting_engine(
+        solver::TimeIntegration::explicit_dynamics,
+        [](const RunParameters &p, const MPI_Comm comm, const bool files) {
+          return run_explicit(p, comm, files);
+        });
+    } // namespace
+
+    template <int dim>
+    ExplicitCycle<dim>::ExplicitCycle(const RunParameters &p,
+                                      const MPI_Comm       comm,
+                                      const unsigned int   cycle)
+      : obstacle(geometry::make_obstacle<dim>(p.obstacle, p.cutter))
+      , path(geometry::make_obstacle_path<dim>(p.obstacle, p.cutter))
+      , model(comm,
+              p,
+              geometry::make_refinement_zones(p.refinement, path, *obstacle),
+              cycle)
+      , law(material::make_rock_law(p.material))
+      , erosion(p.erosion,
+                model,
+                p.material.damage.max_damage,
+                geometry::boundary_id::bottom,
+                groove_band(p, path, *obstacle))
+      , motion(path,
+               p.loading.cutter_speed,
+               p.explicit_solver.ramp_time,
+               !p.boundary.geostatic_initial_stress)
+      , dynamics(model,
+                 law,
+                 p.material.density,
+                 p.explicit_solver,
+                 p.boundary.initial_stress(),
+                 p.boundary.confining_pressure,
+                 p.boundary.pressure_boundaries(dim),
+                 obstacle.get(),
+                 &motion,
+                 p.contact.boundaries,
+                 solver::swept_box(*obstacle, path, p.contact.search_margin),
+                 p.contact.friction_coefficient)
+    {}
+
+    template <int dim>
+    ExplicitSimulator<dim>::ExplicitSimulator(const RunParameters &parameters,
+                                              const MPI_Comm       comm,
+                                              const bool           write_files)
+      : RunFrame(parameters, comm, write_files)
+    {}
+
+    template <int dim>
+    solver::RunResult
+    ExplicitSimulator<dim>::run()
+    {
+      prepare_directory();
+      const solver::RunResult result =
+        postprocess::run_cycles(parameters,
+                                comm,
+                                pcout,
+                                directory,
+                                [this](const unsigned int cycle,
+                                       solver::RunResult &r) {
+                                  run_cycle(cycle, r);
+                                });
+      postprocess::print_results(pcout, parameters, result);
+      print_explicit_results(pcout, parameters, result);
+      if (!parameters.output.test_output)
+        timer.print_summary();
+      return result;
+    }
+
+    template <int dim>
+    void
+    ExplicitSimulator<dim>::run_cycle(const unsigned int cycle,
+                                      solver::RunResult &result)
+    {
+      std::unique_ptr<ExplicitCycle<dim>> owned;
+      {
+        TimerOutput::Scope scope(timer, "Setup");
+        owned = std::make_unique<ExplicitCycle<dim>>(parameters, comm, cycle);
+        owned->dynamics.initialize();
+      }
+      ExplicitCycle<dim> &c = *owned;
+      result.n_dofs         = c.model.dof_handler.n_dofs();
+      result.n_cells        = c.model.triangulation->n_global_active_cells();
+      result.h_min          = c.model.h_min;
+      result.steps.clear();
+      result.checks.clear();
+      result.metrics.clear();
+      records.clear();
+      postprocess::print_cycle_header(pcout,
+                                      parameters,
+                                      cycle,
+                                      result.n_cells,
+                                      result.n_dofs,
+                                      c.dynamics.contact()->n_candidates(),
+                                      comm);
+      print_explicit_header(pcout, parameters, c.dynamics, c.motion);
+      const std::string suffix = parameters.refinement.n_cycles > 1 ?
+                                   "-cycle" + std::to_string(cycle) :
+                                   "";
+      const bool        root   = Utilities::MPI::this_mpi_process(comm) == 0;
+      if (write_files && root)
+        {
+          forces_file = std::make_unique<postprocess::ForcesFile>(
+            directory + "forces" + suffix + ".csv");
+          energy_file = std::make_unique<EnergyFile>(directory + "energy" +
+                                                     suffix + ".csv");
+        }
+      if (write_files)
+        visualization =
+          std::make_unique<postprocess::Visualization<dim>>(parameters.output,
+                                                            directory);
+      advance(c, result);
+      result.window =
+        postprocess::steady_window(result.steps,
+                                   c.path.length(),
+                                   parameters.output.steady_window_start,
+                                   solver::nominal_cut_area<dim>(parameters));
+      add_explicit_results(parameters,
+                           records,
+                           c.dynamics.mass_scaling(),
+                           result);
+      postprocess::CycleRecord cycle_record;
+      cycle_record.cycle  = cycle;
+      cycle_record.n_dofs = result.n_dofs;
+      cycle_record.contact_force =
+        result.steps.empty() ? 0.0 : result.steps.back().normal_force;
+      result.cycles.push_back(cycle_record);
+    }
+
+    template <int dim>
+    void
+    ExplicitSimulator<dim>::advance(ExplicitCycle<dim> &c,
+                                    solver::RunResult  &result)
+    {
+      const ExplicitParameters &e   = parameters.explicit_solver;
+      const double              end = c.motion.end_time();
+      while (c.dynamics.time() < end * (1 - 1e-12))
+        {
+          {
+            TimerOutput::Scope scope(timer, "Time steps");
+            c.dynamics.step();
+          }
+          const unsigned int n = c.dynamics.n_steps();
+          if (n % e.erosion_interval == 0)
+            erode(c);
+          const bool last = !(c.dynamics.time() < end * (1 - 1e-12));
+          if (n % e.output_interval == 0 || last)
+            record(c, result);
+        }
+    }
+
+    template <int dim>
+    void
+    ExplicitSimulator<dim>::erode(ExplicitCycle<dim> &c)
+    {
+      TimerOutput::Scope scope(timer, "Erosion");
+      if (!c.erosion.enabled())
+        {
+          c.dynamics.update_mass();
+          return;
+        }
+      const solver::ErosionReport removed = c.erosion.erode();
+      if (removed.fragment_cells > 0 ||
+          (removed.removed_anything() && !parameters.output.test_output))
+        pcout << "    step " << c.dynamics.n_steps() << ": "
+              << removed.failed_cells << " failed cells, "
+              << removed.fragment_cells << " cells of loose fragments removed ("
+              << removed.fragment_volume << (dim == 2 ? " m^2" : " m^3") << ")"
+              << std::endl;
+      if (removed.removed_anything())
+        c.dynamics.update_after_removal();
+      else
+        c.dynamics.update_mass();
+    }
+
+    template <int dim>
+    void
+    ExplicitSimulator<dim>::record(ExplicitCycle<dim> &c,
+                                   solver::RunResult  &result)
+    {
+      TimerOutput::Scope         scope(timer, "Output");
+      const IntervalSummary<dim> interval = c.dynamics.interval_summary();
+      const double               t        = c.dynamics.time();
+      // The record's forces are the interval's means: they are placed at
+      // the interval's mean position of the obstacle.
+      const double load = interval.steps > 0 ? interval.mean_load_parameter :
+                                               c.motion.load_parameter(t);
+      const solver::ObstacleForces f =
+        solver::force_components(interval.mean_force, c.path, parameters);
+      const OperatorTotals   &update = c.dynamics.last_update();
+      postprocess::StepRecord r;
+      r.step = result.steps.size() + 1;
+      solver::set_position(r, c.path, load);
+      r.cutting_force         = f.cutting;
+      r.normal_force          = f.normal;
+      r.lateral_force         = f.lateral;
+      r.cutting_force_relaxed = f.cutting;
+      r.normal_force_relaxed  = f.normal;
+      r.lateral_force_relaxed = f.lateral;
+      r.active_set_size       = interval.contact_nodes;
+      r.plastic_points = Utilities::MPI::sum(update.plastic_points, comm);
+      r.max_relative_yield =
+        Utilities::MPI::max(update.max_relative_yield, comm);
+      r.max_penetration  = interval.max_penetration;
+      const double width = dim == 2 ? parameters.sample.width : 1.0;
+      r.eroded_volume    = c.erosion.eroded_volume() * width;
+      result.steps.push_back(r);
+
+      ExplicitRecord x;
+      x.time           = t;
+      x.steps          = c.dynamics.n_steps();
+      x.energy         = c.dynamics.energies().scaled(width);
+      x.interval_steps = interval.steps;
+      x.contact_steps  = interval.contact_steps;
+      x.time_step      = c.dynamics.time_step();
+      records.push_back(x);
+      if (forces_file)
+        forces_file->write(r);
+      if (energy_file)
+        energy_file->write(x.steps, t, c.motion.load_parameter(t), x.energy);
+      print_explicit_record(pcout, parameters, r, x);
+      const unsigned int every = parameters.output.interval;
+      const bool         last  = !(t < c.motion.end_time() * (1 - 1e-12));
+      if (visualization &&
+          (last || (every > 0 && result.steps.size() % every == 0)))
+        visualize(c, result.steps.size());
+    }
+
+    template <int dim>
+    void
+    ExplicitSimulator<dim>::visualize(ExplicitCycle<dim> &c,
+                                      const unsigned int  record_number)
+    {
+      const auto                   &layout = c.dynamics.dof_layout();
+      const auto                   &u      = c.dynamics.displacement();
+      TrilinosWrappers::MPI::Vector owned(c.model.owned, comm);
+      for (const auto dof : c.model.owned)
+        owned[dof] = u.local_element(layout.local_index(dof));
+      owned.compress(VectorOperation::insert);
+      TrilinosWrappers::MPI::Vector solution(c.model.owned,
+                                             c.model.relevant,
+                                             comm);
+      solution = owned;
+      solver::ContactState<dim>     state{{},
+                                      {},
+                                      contact::ContactActiveSet<dim>(0, 0),
+                                      parameters.obstacle.direction};
+      TrilinosWrappers::MPI::Vector contact_force;
+      c.dynamics.contact()->fill_state(state, contact_force);
+      visualization->write(c.model,
+                           solution,
+                           state,
+                           contact_force,
+                           record_number,
+                           c.motion.load_parameter(c.dynamics.time()));
+    }
+
+    solver::RunResult
+    run_explicit(const RunParameters &parameters,
+                 const MPI_Comm       comm,
+                 const bool           write_files)
+    {
+      (void)registered;
+      if (parameters.dimension == 2)
+        return ExplicitSimulator<2>(parameters, comm, write_files).run();
+      return ExplicitSimulator<3>(parameters, comm, write_files).run();
+    }
+
+    template struct ExplicitCycle<2>;
+    template struct ExplicitCycle<3>;
+    template class ExplicitSimulator<2>;
+    template class ExplicitSimulator<3>;
+  } // namespace explicit_dynamics
+} // namespace rockcut

@@ -1,0 +1,50 @@
+// The explicit engine on 2 ranks against 1 rank. Each case runs on
+// MPI_COMM_WORLD (2 ranks) and on a communicator holding rank 0 alone;
+// the partition changes the order in which the ghost contributions of the
+// nodal forces are summed (and the order of the force sums), so the runs
+// differ by round-off, which the dynamics then carries along:
+//  - a slow elastic-plastic indentation without erosion under 10 MPa
+//    confinement: the records' forces agree within 1e-9 of the largest
+//    force;
+//  - a 1 mm eroding cut of prm/paper_fem_2d.prm (damage, erosion,
+//    friction, pressure, mass scaling) at 2 m/s: the same cells fail at
+//    the same steps while the round-off stays below the failure
+//    thresholds' margins; the records agree within 1e-6 of the largest
+//    force and the eroded volumes within 1e-9 (relative).
+// The measured differences are printed on stderr.
+#include "explicit_test_model.h"
+#include "rockcut_mpi_comparison.h"
+
+using namespace rockcut;
+
+namespace
+{
+  /** The parameters of @p text without screen output. */
+  RunParameters
+  quiet(const std::string &text)
+  {
+    RunParameters p = read_run_parameters_from_string(text);
+    p.output.screen = false;
+    return p;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  rockcut_tests::Log                       log;
+  rockcut_tests::compare_on_ranks(log,
+                                  "indentation",
+                                  quiet(rockcut_tests::explicit_indentation(
+                                    "0.05 mm",
+                                    "subsection Boundary conditions\n"
+                                    "  set Confining pressure = 10 MPa\n"
+                                    "end\n")),
+                                  1e-9);
+  rockcut_tests::compare_on_ranks(log,
+                                  "eroding cut",
+                                  quiet(rockcut_tests::explicit_cut("2 m/s")),
+                                  1e-6);
+  return log.exit_code();
+}
