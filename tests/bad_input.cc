@@ -164,6 +164,21 @@ main(int argc, char **argv)
              "2\nend",
              {"Parametric study/Groove refinement levels", "increase"});
   check_case(log,
+             "negative study pressure",
+             "subsection Parametric study\n set Confining pressures = 0 psi, "
+             "-1000 psi\nend",
+             {"Confining pressures", "bad.prm:6", "allowed", "[0 MPa"});
+  check_case(log,
+             "study pressure without a pressure unit",
+             "subsection Parametric study\n set Confining pressures = 3000 "
+             "m\nend",
+             {"Confining pressures", "allowed", "psi"});
+  check_case(log,
+             "study pressure listed twice",
+             "subsection Parametric study\n set Confining pressures = 1000 "
+             "psi, 0 psi, 1000 psi\nend",
+             {"Parametric study/Confining pressures", "once"});
+  check_case(log,
              "negative friction coefficient",
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});

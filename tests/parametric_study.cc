@@ -1,10 +1,12 @@
 // The parametric study on a tiny case: prm/smoke_2d.prm (a shallow
-// indentation and drag, no damage, so the solution path is unique), three
+// indentation and drag) with the damage and softening of its material off,
+// so that the solution path is unique, three
 // cases given as pairs (sharp / 10 deg, 0.010 in / 20 deg, 0.016 in /
 // 30 deg). Run twice on 2 ranks: concurrently on two sub-communicators of
 // one rank ('Ranks per case = 1') and one case after another on both ranks
 // ('Ranks per case = 0'). study.csv must hold every case and every column
-// with the case's geometry, every case must converge, and the two runs must
+// with the case's geometry and the base run's confining pressure (no
+// 'Confining pressures'), every case must converge, and the two runs must
 // give the same forces (1e-6): a case on one rank of a split communicator
 // is the case on two ranks. (Cuts with damage and erosion may follow
 // different paths on different rank counts, where failures of cells are
@@ -13,7 +15,8 @@
 // the depth of cut and half a groove cell below it, and study.csv holds
 // their mean and the standard error of the mean, computed here again from
 // placements.csv. A fourth run gives that case groove levels 1 and 2 with
-// two placements each: the level-1 case gets half the cut steps, the finer
+// two placements each: the level-1 case gets half the cut steps (and each
+// placement's forces.csv ends every planned step), the finer
 // one has more dofs, and objectivity.csv holds the change of Fc from one
 // level to the next with its standard error, computed here again from
 // study.csv. relative_change() and objectivity_verdict() are checked on
@@ -50,7 +53,16 @@ namespace
             " set Back rake angles = 30 deg\n")
       << " set Mesh placements  = " << placements << "\n"
       << " set Groove refinement levels = " << levels << "\n"
-      << " set Ranks per case   = " << ranks_per_case << "\nend\n"
+      << " set Ranks per case   = " << ranks_per_case
+      << "\nend\n"
+      // No damage and no softening: the solution path stays unique, and the
+      // shrunk cut converges with the current rock law (with them on, the
+      // smoke cut stops or fails its admissibility check; the test asserts
+      // the study, not the rock law).
+      << "subsection Material\n subsection Softening\n  set Enable softening "
+         "= false\n end\n subsection Damage\n  set Enable damage = false\n "
+         " subsection Tension cut-off\n   set Tensile strength = 0\n  end\n "
+         "end\nend\n"
       << "subsection Output\n set Output directory = " << directory
       << "\n set Existing directory = overwrite\n"
       << " set Visualization format = none\n set Screen output = test\nend\n";
@@ -67,8 +79,8 @@ namespace
   {
     const auto runs = rockcut_tests::read_csv("placements/placements.csv");
     const bool shape =
-      runs.size() == 3 && runs[1].size() == 14 && runs[2].size() == 14;
-    log.check("placements.csv has 2 placements of 14 columns", shape);
+      runs.size() == 3 && runs[1].size() == 15 && runs[2].size() == 15;
+    log.check("placements.csv has 2 placements of 15 columns", shape);
     if (!shape || results.size() != 1)
       return;
     const double doc = 0.01 * 0.0254, groove_cell = 1.2e-3 / 4;
@@ -92,37 +104,56 @@ namespace
     log.check("case reports 2 placements", results[0].n_placements == 2);
   }
 
-  /** Cut steps (load steps after the indentation) in a run's forces.csv. */
-  unsigned int
-  cut_steps_run(const std::string &directory)
+  /**
+   * Whether a run's forces.csv has a converged row at the end of each of
+   * @p n planned cut steps, time 1 + k/n (cutbacks add rows between them).
+   */
+  bool
+  planned_steps_done(const std::string &directory, const unsigned int n)
   {
-    unsigned int n = 0;
-    for (const auto &row : rockcut_tests::read_csv(directory + "/forces.csv"))
-      if (row.size() > 1 && row[0] != "step" && std::stod(row[1]) > 1)
-        ++n;
-    return n;
+    const auto rows = rockcut_tests::read_csv(directory + "/forces.csv");
+    for (unsigned int k = 1; k <= n; ++k)
+      {
+        bool found = false;
+        for (const auto &row : rows)
+          found =
+            found || (row.size() > 1 && row[0] != "step" &&
+                      std::abs(std::stod(row[1]) - 1 - double(k) / n) < 1e-9);
+        if (!found)
+          return false;
+      }
+    return true;
   }
 
   /** The two-level study: cut steps, dofs and objectivity.csv. */
   void
   check_levels(rockcut_tests::Log                   &log,
+               const RunParameters                  &base,
                const std::vector<study::CaseResult> &results)
   {
     const auto rows  = rockcut_tests::read_csv("levels/study.csv");
     const bool shape = results.size() == 2 && rows.size() == 3 &&
-                       rows[1].size() == 17 && rows[2].size() == 17;
-    log.check("levels: study.csv has 2 cases of 17 columns", shape);
+                       rows[1].size() == 18 && rows[2].size() == 18;
+    log.check("levels: study.csv has 2 cases of 18 columns", shape);
     if (!shape)
       return;
     log.check("levels: the cases are at groove levels 1 and 2",
               rows[1][15] == "1" && rows[2][15] == "2");
-    log.check("levels: level 1 cuts in half the steps of level 2 (1, 2)",
-              cut_steps_run("levels/case_00_p0") == 1 &&
-                cut_steps_run("levels/case_01_p1") == 2);
+    const auto steps = [&](const unsigned int i) {
+      return study::case_parameters(base, results[i].configuration, 0, 2, "")
+        .loading.cut_steps;
+    };
+    log.check("levels: level 1 gets half the cut steps of level 2 (1, 2)",
+              steps(0) == 1 && steps(1) == 2);
+    log.check("levels: every planned cut step converged in each placement",
+              planned_steps_done("levels/case_00_p0", 1) &&
+                planned_steps_done("levels/case_00_p1", 1) &&
+                planned_steps_done("levels/case_01_p0", 2) &&
+                planned_steps_done("levels/case_01_p1", 2));
     log.check("levels: level 2 has more dofs than level 1",
               std::stod(rows[2][16]) > std::stod(rows[1][16]));
     const auto table = rockcut_tests::read_csv("levels/objectivity.csv");
-    const bool one   = table.size() == 2 && table[1].size() == 17;
+    const bool one   = table.size() == 2 && table[1].size() == 18;
     log.check("levels: objectivity.csv holds one level pair", one);
     if (!one)
       return;
@@ -199,10 +230,11 @@ main(int argc, char **argv)
                                                   "cutting_force_error_N",
                                                   "normal_force_error_N",
                                                   "groove_levels",
-                                                  "dofs"});
-  log.check("study.csv has 3 cases of 17 columns",
-            rows.size() == 4 && rows[1].size() == 17 && rows[2].size() == 17 &&
-              rows[3].size() == 17);
+                                                  "dofs",
+                                                  "confining_pressure_Pa"});
+  log.check("study.csv has 3 cases of 18 columns",
+            rows.size() == 4 && rows[1].size() == 18 && rows[2].size() == 18 &&
+              rows[3].size() == 18);
   const double chamfers[]   = {0, 0.010 * 0.0254, 0.016 * 0.0254};
   const double back_rakes[] = {10, 20, 30};
   for (unsigned int i = 0; i < 3 && rows.size() == 4; ++i)
@@ -214,6 +246,11 @@ main(int argc, char **argv)
       log.check_below(c + " back-rake in study.csv",
                       std::abs(std::stod(rows[i + 1][2]) - back_rakes[i]),
                       1e-9);
+      // No 'Confining pressures': smoke_2d.prm's 3000 psi.
+      log.check_relative(c + " base run's pressure in study.csv",
+                         std::stod(rows[i + 1][17]),
+                         3000 * 6894.757293168361,
+                         1e-8);
       log.check(c + " converged with its self-checks",
                 rows[i + 1][10] == "ok" && concurrent[i].status == "ok" &&
                   sequential[i].status == "ok");
@@ -238,11 +275,10 @@ main(int argc, char **argv)
   // Rank 0 writes placements.csv after the study's last collective call.
   MPI_Barrier(MPI_COMM_WORLD);
   check_placements(log, placements);
-  const auto levels =
-    study::run_parametric_study(read_run_parameters("levels.prm"),
-                                MPI_COMM_WORLD);
+  const RunParameters levels_base = read_run_parameters("levels.prm");
+  const auto levels = study::run_parametric_study(levels_base, MPI_COMM_WORLD);
   MPI_Barrier(MPI_COMM_WORLD);
-  check_levels(log, levels);
+  check_levels(log, levels_base, levels);
   check_formulas(log);
   return log.exit_code();
 }

@@ -46,9 +46,25 @@ namespace rockcut
         return s.str();
       }
 
+      double
+      pressure_mpa(const StudyPoint &p)
+      {
+        return p.confining_pressure / 1e6;
+      }
+
+      /**
+       * What a legend entry adds for the pressure of @p p: nothing in a
+       * study at one pressure.
+       */
+      std::string
+      pressure_suffix(const StudyPoint &p, const bool several_pressures)
+      {
+        return several_pressures ? ", " + label(pressure_mpa(p), "MPa") : "";
+      }
+
       /**
        * MSE and nominal MSE against @p x, one pair of lines per value of
-       * @p series.
+       * @p series and, with several pressures, per pressure.
        */
       std::string
       mse_figure(const std::string             &directory,
@@ -64,28 +80,36 @@ namespace rockcut
                              "MSE against " + x_label,
                              x_label,
                              "MSE (MPa)");
-        std::string  plot  = "plot ";
-        unsigned int block = 0;
+        const bool   several = distinct(points, pressure_mpa).size() > 1;
+        std::string  plot    = "plot ";
+        unsigned int block   = 0;
         for (const double s : distinct(points, series))
-          {
-            gp << "$b" << block << " << EOD\n";
-            std::vector<std::pair<double, const StudyPoint *>> sorted;
-            for (const auto &p : points)
-              if (std::abs(series(p) - s) < 1e-6)
-                sorted.emplace_back(x(p), &p);
-            std::sort(sorted.begin(), sorted.end());
-            for (const auto &[value, p] : sorted)
-              gp << value << ',' << p->mse << ',' << p->mse_nominal << '\n';
-            gp << "EOD\n";
-            plot += std::string(block ? ", " : "") + "$b" +
-                    std::to_string(block) +
-                    " using 1:2 with linespoints lw 2 pt 7 title 'MSE, " +
-                    label(s, series_unit) + "', $b" + std::to_string(block) +
-                    " using 1:3 with linespoints dt 2 pt 6 title 'nominal "
-                    "MSE, " +
-                    label(s, series_unit) + "'";
-            ++block;
-          }
+          for (const double pressure : distinct(points, pressure_mpa))
+            {
+              std::vector<std::pair<double, const StudyPoint *>> sorted;
+              for (const auto &p : points)
+                if (std::abs(series(p) - s) < 1e-6 &&
+                    std::abs(pressure_mpa(p) - pressure) < 1e-6)
+                  sorted.emplace_back(x(p), &p);
+              if (sorted.empty())
+                continue;
+              std::sort(sorted.begin(), sorted.end());
+              gp << "$b" << block << " << EOD\n";
+              for (const auto &[value, p] : sorted)
+                gp << value << ',' << p->mse << ',' << p->mse_nominal << '\n';
+              gp << "EOD\n";
+              const std::string title =
+                label(s, series_unit) +
+                pressure_suffix(*sorted[0].second, several);
+              plot += std::string(block ? ", " : "") + "$b" +
+                      std::to_string(block) +
+                      " using 1:2 with linespoints lw 2 pt 7 title 'MSE, " +
+                      title + "', $b" + std::to_string(block) +
+                      " using 1:3 with linespoints dt 2 pt 6 title 'nominal "
+                      "MSE, " +
+                      title + "'";
+              ++block;
+            }
         gp << "set yrange [0:*]\n" << plot << "\n";
         gp.close();
         return run_gnuplot(directory, name);
@@ -106,13 +130,15 @@ namespace rockcut
                              "cutting force Fc (N)",
                              "normal force Fn (N)")
            << "set xrange [0:*]\nset yrange [0:*]\n";
-        std::string plot = "plot ";
+        const bool  several = distinct(points, pressure_mpa).size() > 1;
+        std::string plot    = "plot ";
         for (unsigned int i = 0; i < points.size(); ++i)
           {
             const auto       &p = points[i];
             const double      k = normal_to_cutting_slope(directory + p.name +
                                                      "/window_samples.csv");
-            const std::string title = label(key(p), unit);
+            const std::string title =
+              label(key(p), unit) + pressure_suffix(p, several);
             plot += std::string(i ? ", " : "") + "'" + p.name +
                     "/window_samples.csv' every ::1 using 2:3 with points pt "
                     "7 ps 0.6 lc " +
@@ -139,7 +165,8 @@ namespace rockcut
                              "cutting force Fc (N)",
                              "normal force Fn (N)")
            << "set size ratio -1\nset xrange [0:*]\nset yrange [0:*]\n";
-        std::string plot = "plot ";
+        const bool  several = distinct(points, pressure_mpa).size() > 1;
+        std::string plot    = "plot ";
         for (unsigned int i = 0; i < points.size(); ++i)
           {
             const auto  &p = points[i];
@@ -150,8 +177,9 @@ namespace rockcut
             plot += std::string(i ? ", " : "") + "$v" + std::to_string(i) +
                     " using 1:2:3:4 with vectors head filled lw 2 lc " +
                     std::to_string(i + 1) + " title '" +
-                    label(p.back_rake_deg, "deg") +
-                    " back-rake: " + label(angle, "deg") + " from Fc'";
+                    label(p.back_rake_deg, "deg") + " back-rake" +
+                    pressure_suffix(p, several) + ": " + label(angle, "deg") +
+                    " from Fc'";
           }
         gp << plot << "\n";
         gp.close();
@@ -215,6 +243,48 @@ namespace rockcut
           note(direction_figure(directory, points));
         }
       return problems;
+    }
+
+    std::string
+    write_pressure_figure(const std::string                 &directory,
+                          const std::vector<PressureSeries> &series,
+                          const bool                         errors)
+    {
+      const std::string name = "figure_pressure";
+      std::ofstream     gp(directory + name + ".gp");
+      gp << gnuplot_header(name,
+                           "MSE against the confining pressure",
+                           "confining pressure (MPa)",
+                           "MSE (MPa)")
+         << "set key inside top left box opaque\nset yrange [0:*]\n"
+            "set offsets graph 0.05, graph 0.05, graph 0.1, 0\n";
+      std::string plot = "plot ";
+      for (unsigned int i = 0; i < series.size(); ++i)
+        {
+          // Columns: pressure, MSE, its standard error, bound (NaN where
+          // not known: gnuplot leaves such a bar or point out).
+          const std::string block  = "$p" + std::to_string(i);
+          const std::string colour = " lc " + std::to_string(i + 1);
+          gp << block << " << EOD\n" << std::setprecision(9);
+          for (const PressureSample &s : series[i].samples)
+            gp << s.pressure << ',' << s.mse << ',' << s.mse_error << ','
+               << s.bound << '\n';
+          gp << "EOD\n";
+          plot +=
+            std::string(i ? ", " : "") + block +
+            (errors ?
+               " using 1:2:3 with yerrorbars pt 7" + colour +
+                 " title 'MSE +- standard error, " + series[i].title + "', " +
+                 block + " using 1:2 with lines lw 2" + colour + " notitle" :
+               " using 1:2 with linespoints lw 2 pt 7" + colour +
+                 " title 'MSE, " + series[i].title + "'") +
+            ", " + block + " using 1:4 with lines dt 2 lw 2" + colour +
+            " title 'corresponding-states lower bound, " + series[i].title +
+            "'";
+        }
+      gp << plot << "\n";
+      gp.close();
+      return run_gnuplot(directory, name);
     }
   } // namespace postprocess
 } // namespace rockcut

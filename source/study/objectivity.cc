@@ -1,3 +1,4 @@
+#include <rockcut/parameters/units.h>
 #include <rockcut/study/objectivity.h>
 
 #include <cmath>
@@ -51,6 +52,7 @@ namespace rockcut
           const StudyCase  &ca = a.configuration, &cb = b.configuration;
           if (ca.chamfer_size != cb.chamfer_size ||
               ca.back_rake_angle != cb.back_rake_angle ||
+              ca.confining_pressure != cb.confining_pressure ||
               ca.groove_levels >= cb.groove_levels || a.status != "ok" ||
               b.status != "ok")
             continue;
@@ -83,7 +85,7 @@ namespace rockcut
              "mse_change_percent,mse_change_error_percent,"
              "mse_nominal_change_percent,cutting_force_change_percent,"
              "cutting_force_change_error_percent,normal_force_change_percent,"
-             "normal_force_change_error_percent,verdict\n"
+             "normal_force_change_error_percent,verdict,confining_pressure_Pa\n"
           << std::setprecision(9);
       for (const LevelComparison &c : comparisons)
         {
@@ -97,7 +99,7 @@ namespace rockcut
               << 100 * c.mse_nominal.first;
           for (const auto *change : {&c.cutting_force, &c.normal_force})
             out << ',' << 100 * change->first << ',' << 100 * change->second;
-          out << ',' << c.verdict << '\n';
+          out << ',' << c.verdict << ',' << g.confining_pressure << '\n';
         }
     }
 
@@ -107,6 +109,15 @@ namespace rockcut
                       const double                        tolerance,
                       const bool                          test_output)
     {
+      // A study over several pressures names each row's pressure.
+      bool several_pressures = false;
+      for (const LevelComparison &c : comparisons)
+        several_pressures =
+          several_pressures ||
+          c.coarse.configuration.confining_pressure !=
+            comparisons[0].coarse.configuration.confining_pressure;
+      const double psi =
+        units::parse_quantity("1 psi", units::Quantity::pressure);
       out << "mesh objectivity (changes from one groove level to the next, "
              "+- the standard error over the mesh placements; tolerance "
           << 100 * tolerance << " % on the MSE)\n"
@@ -137,6 +148,8 @@ namespace rockcut
               << percent(c.mse) << "  " << std::setw(12) << nominal.str()
               << "  " << percent(c.cutting_force) << "  "
               << percent(c.normal_force);
+          if (several_pressures)
+            out << "  at " << g.confining_pressure / psi << " psi";
           if (!test_output)
             out << "  " << c.verdict;
           out << "\n";

@@ -1,9 +1,11 @@
 #include <rockcut/parameters/input_error.h>
+#include <rockcut/parameters/units.h>
 #include <rockcut/postprocess/output_directory.h>
 #include <rockcut/postprocess/study_figures.h>
 #include <rockcut/solver/simulator.h>
 #include <rockcut/study/objectivity.h>
 #include <rockcut/study/parametric_study.h>
+#include <rockcut/study/pressure_study.h>
 
 #include <cmath>
 #include <fstream>
@@ -35,41 +37,6 @@ namespace rockcut
       {
         return n_placements == 1 ? case_name(index) :
                                    case_name(index) + "_p" + std::to_string(k);
-      }
-
-      /**
-       * The parameters of one run: the base cut with the case's geometry,
-       * and for placement @p k of @p n_placements > 1 a coarse mesh line k/N
-       * of a groove cell below the depth of cut.
-       */
-      RunParameters
-      case_parameters(const RunParameters &base,
-                      const StudyCase     &c,
-                      const unsigned int   k,
-                      const unsigned int   n_placements,
-                      const std::string   &directory)
-      {
-        RunParameters p          = base;
-        p.simulation_type        = SimulationType::cutting;
-        p.cutter.chamfer_size    = c.chamfer_size;
-        p.cutter.back_rake_angle = c.back_rake_angle;
-        p.output.directory       = directory;
-        p.output.keep_previous   = false;
-        p.output.screen          = false;
-        const int extra =
-          int(c.groove_levels) - int(base.refinement.groove_levels);
-        p.refinement.groove_levels = c.groove_levels;
-        if (base.study.scale_cut_steps)
-          p.loading.cut_steps = std::max<unsigned int>(
-            1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
-        if (n_placements > 1)
-          {
-            const double groove_cell =
-              geometry::groove_cell_size(p.sample, p.refinement);
-            p.sample.mesh_line_depth =
-              p.cutter.depth_of_cut + groove_cell * k / n_placements;
-          }
-        return p;
       }
 
       /** Run one case on @p comm; the window samples go to a CSV. */
@@ -250,7 +217,7 @@ namespace rockcut
                "cutting_force_N,normal_force_N,aggressiveness,"
                "force_angle_deg,wall_time_s,status,placements,"
                "mse_error_MPa,cutting_force_error_N,normal_force_error_N,"
-               "groove_levels,dofs\n"
+               "groove_levels,dofs,confining_pressure_Pa\n"
             << std::setprecision(9);
         for (unsigned int i = 0; i < results.size(); ++i)
           {
@@ -260,7 +227,8 @@ namespace rockcut
             write_metrics(out, r);
             out << ',' << r.n_placements << ',' << r.mse_error / 1e6 << ','
                 << r.cutting_force_error << ',' << r.normal_force_error << ','
-                << r.configuration.groove_levels << ',' << r.n_dofs << '\n';
+                << r.configuration.groove_levels << ',' << r.n_dofs << ','
+                << r.configuration.confining_pressure << '\n';
           }
       }
 
@@ -274,7 +242,8 @@ namespace rockcut
         std::ofstream out(filename);
         out << "run,case,placement,mesh_line_depth_m,mse_MPa,mse_nominal_MPa,"
                "cutting_force_N,normal_force_N,aggressiveness,"
-               "force_angle_deg,wall_time_s,status,groove_levels,dofs\n"
+               "force_angle_deg,wall_time_s,status,groove_levels,dofs,"
+               "confining_pressure_Pa\n"
             << std::setprecision(9);
         for (unsigned int j = 0; j < runs.size(); ++j)
           {
@@ -283,7 +252,8 @@ namespace rockcut
                 << ',' << line_depths[j] << ',';
             write_metrics(out, runs[j]);
             out << ',' << runs[j].configuration.groove_levels << ','
-                << runs[j].n_dofs << '\n';
+                << runs[j].n_dofs << ','
+                << runs[j].configuration.confining_pressure << '\n';
           }
       }
 
@@ -297,9 +267,13 @@ namespace rockcut
         if (n > 1)
           std::cout << ", each the mean of " << n
                     << " mesh placements (+- its standard error)";
-        const bool levels = !parameters.study.groove_levels.empty();
+        const bool   levels    = !parameters.study.groove_levels.empty();
+        const bool   pressures = !parameters.study.confining_pressures.empty();
+        const double psi =
+          units::parse_quantity("1 psi", units::Quantity::pressure);
         std::cout << "\ncase     chamfer  back-rake"
                   << (levels ? "  level" : "")
+                  << (pressures ? "   pressure" : "")
                   << "      MSE  nominal MSE"
                      "       Fc       Fn  Fc/Fn  angle"
                   << (test ? "" : "  wall time") << "  status\n";
@@ -319,6 +293,9 @@ namespace rockcut
                       << r.configuration.back_rake_angle * 180 / M_PI << " deg";
             if (levels)
               std::cout << std::setw(7) << r.configuration.groove_levels;
+            if (pressures)
+              std::cout << std::setw(7)
+                        << r.configuration.confining_pressure / psi << " psi";
             std::cout << std::setw(7) << r.mse / 1e6 << error(r.mse_error / 1e6)
                       << " MPa" << std::setw(9) << r.mse_nominal / 1e6 << " MPa"
                       << std::setw(7) << r.cutting_force
@@ -369,13 +346,69 @@ namespace rockcut
                           "FAIL")
                     << "\n";
       }
+
+      /**
+       * pressure.csv, the pressure table and figure_pressure of a study over
+       * several confining pressures.
+       */
+      void
+      report_pressures(const RunParameters           &parameters,
+                       const std::vector<CaseResult> &results,
+                       const std::string             &directory)
+      {
+        const auto states =
+          CorrespondingStates::from_material(parameters.material);
+        const auto rows = pressure_rows(results, states);
+        write_pressure_csv(directory + "pressure.csv", rows, states);
+        print_pressure_table(std::cout, rows, states);
+        const std::string figure =
+          pressure_figure(directory,
+                          rows,
+                          parameters.study.mesh_placements > 1);
+        if (!figure.empty() && !parameters.output.test_output)
+          std::cout << "figure not made: " << figure << "\n";
+      }
     } // namespace
+
+    RunParameters
+    case_parameters(const RunParameters &base,
+                    const StudyCase     &c,
+                    const unsigned int   k,
+                    const unsigned int   n_placements,
+                    const std::string   &directory)
+    {
+      RunParameters p          = base;
+      p.simulation_type        = SimulationType::cutting;
+      p.cutter.chamfer_size    = c.chamfer_size;
+      p.cutter.back_rake_angle = c.back_rake_angle;
+      // The geostatic initial stress, BoundaryParameters::initial_stress(),
+      // follows the pressure.
+      p.boundary.confining_pressure = c.confining_pressure;
+      p.output.directory            = directory;
+      p.output.keep_previous        = false;
+      p.output.screen               = false;
+      const int extra =
+        int(c.groove_levels) - int(base.refinement.groove_levels);
+      p.refinement.groove_levels = c.groove_levels;
+      if (base.study.scale_cut_steps)
+        p.loading.cut_steps = std::max<unsigned int>(
+          1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
+      if (n_placements > 1)
+        {
+          const double groove_cell =
+            geometry::groove_cell_size(p.sample, p.refinement);
+          p.sample.mesh_line_depth =
+            p.cutter.depth_of_cut + groove_cell * k / n_placements;
+        }
+      return p;
+    }
 
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm)
     {
       const std::vector<StudyCase> cases =
-        parameters.study.cases(parameters.refinement.groove_levels);
+        parameters.study.cases(parameters.refinement.groove_levels,
+                               parameters.boundary.confining_pressure);
       const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank     = Utilities::MPI::this_mpi_process(comm);
       const unsigned int per_case = parameters.study.ranks_per_case == 0 ?
@@ -447,6 +480,8 @@ namespace rockcut
           print_table(parameters, results);
           if (parameters.study.groove_levels.size() > 1)
             report_objectivity(parameters, results, directory);
+          if (parameters.study.confining_pressures.size() > 1)
+            report_pressures(parameters, results, directory);
           std::vector<postprocess::StudyPoint> points;
           for (unsigned int i = 0; i < cases.size(); ++i)
             if (results[i].status == "ok")
@@ -457,7 +492,8 @@ namespace rockcut
                                 results[i].mse / 1e6,
                                 results[i].mse_nominal / 1e6,
                                 results[i].cutting_force,
-                                results[i].normal_force});
+                                results[i].normal_force,
+                                cases[i].confining_pressure});
           const std::string figures =
             postprocess::write_study_figures(directory, points);
           if (!figures.empty() && !parameters.output.test_output)

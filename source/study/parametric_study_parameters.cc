@@ -3,6 +3,7 @@
 #include <rockcut/parameters/units.h>
 #include <rockcut/study/parametric_study_parameters.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace rockcut
@@ -47,26 +48,30 @@ namespace rockcut
     } // namespace
 
     std::vector<StudyCase>
-    ParametricStudyParameters::cases(
-      const unsigned int base_groove_levels) const
+    ParametricStudyParameters::cases(const unsigned int base_groove_levels,
+                                     const double       base_pressure) const
     {
-      std::vector<StudyCase> geometries;
+      std::vector<std::pair<double, double>> geometries;
       if (case_list == CaseList::pairs)
         for (unsigned int i = 0; i < chamfer_sizes.size(); ++i)
-          geometries.push_back(
-            {chamfer_sizes[i], back_rake_angles[i], base_groove_levels});
+          geometries.emplace_back(chamfer_sizes[i], back_rake_angles[i]);
       else
         for (const double back_rake : back_rake_angles)
           for (const double chamfer : chamfer_sizes)
-            geometries.push_back({chamfer, back_rake, base_groove_levels});
-      if (groove_levels.empty())
-        return geometries;
-      // Each geometry at every level, the levels of a geometry in a row.
+            geometries.emplace_back(chamfer, back_rake);
+      const std::vector<double> pressures =
+        confining_pressures.empty() ? std::vector<double>{base_pressure} :
+                                      confining_pressures;
+      const std::vector<unsigned int> levels =
+        groove_levels.empty() ? std::vector<unsigned int>{base_groove_levels} :
+                                groove_levels;
+      // Each geometry at every pressure, and each of those at every level:
+      // the levels of a geometry and pressure in a row.
       std::vector<StudyCase> list;
-      for (const StudyCase &geometry : geometries)
-        for (const unsigned int level : groove_levels)
-          list.push_back(
-            {geometry.chamfer_size, geometry.back_rake_angle, level});
+      for (const auto &[chamfer, back_rake] : geometries)
+        for (const double pressure : pressures)
+          for (const unsigned int level : levels)
+            list.push_back({chamfer, back_rake, level, pressure});
       return list;
     }
 
@@ -96,7 +101,33 @@ namespace rockcut
                     "'product': every chamfer with every back-rake (a "
                     "chamfer study lists one back-rake, a back-rake study "
                     "one chamfer); 'pairs': the i-th chamfer with the i-th "
-                    "back-rake (both lists of equal length).");
+                    "back-rake (both lists of equal length). Either way "
+                    "every geometry then runs at every pressure of "
+                    "'Confining pressures'.");
+      declare_entry(
+        prm,
+        "Confining pressures",
+        "",
+        Patterns::List(
+          units::QuantityPattern(units::Quantity::pressure, 0, 1e9),
+          0,
+          100,
+          ","),
+        "Confining pressures at which every geometry runs, a comma-separated "
+        "list of distinct pressures with units (e.g. '0 psi, 1000 psi, 2000 "
+        "psi, 3000 psi'), compression positive. Each case sets 'Boundary "
+        "conditions/Confining pressure', and with 'Geostatic initial stress' "
+        "its rock starts from -p I at that pressure. The cases are the "
+        "product of the geometries ('Case list': product or pairs of "
+        "chamfers and back-rakes) with the pressures. With two or more "
+        "pressures the study writes pressure.csv and figure_pressure.png: "
+        "each geometry's MSE against the pressure next to the "
+        "corresponding-states lower bound of a Mohr-Coulomb rock, E(p) = "
+        "E(p0) (1 + (K_p - 1) p/UCS)/(1 + (K_p - 1) p0/UCS), K_p = (1 + sin "
+        "phi)/(1 - sin phi), anchored at the lowest pressure p0 that gave an "
+        "MSE (doc/validation.md). Empty: the base run's 'Boundary "
+        "conditions/Confining pressure' only. Unit: pressure (Pa, MPa, psi; "
+        "a bare number is Pa).");
       declare_entry(prm,
                     "Ranks per case",
                     "0",
@@ -171,6 +202,11 @@ namespace rockcut
                                     false);
       case_list =
         prm.get("Case list") == "pairs" ? CaseList::pairs : CaseList::product;
+      confining_pressures.clear();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Confining pressures"), ','))
+        confining_pressures.push_back(
+          units::parse_quantity(item, units::Quantity::pressure));
       ranks_per_case  = prm.get_integer("Ranks per case");
       mesh_placements = prm.get_integer("Mesh placements");
       groove_levels.clear();
@@ -187,6 +223,15 @@ namespace rockcut
                 "the levels must increase strictly (e.g. '2, 3'); got " +
                   std::to_string(groove_levels[i - 1]) + " before " +
                   std::to_string(groove_levels[i]));
+      for (unsigned int i = 0; i < confining_pressures.size(); ++i)
+        for (unsigned int j = 0; j < i; ++j)
+          require(std::abs(confining_pressures[i] - confining_pressures[j]) >
+                    1e-9 * confining_pressures[i],
+                  "Parametric study/Confining pressures",
+                  "each pressure may appear once; " +
+                    units::format_quantity(confining_pressures[i],
+                                           units::Quantity::pressure) +
+                    " is listed twice");
       require(case_list == CaseList::product ||
                 chamfer_sizes.size() == back_rake_angles.size(),
               "Parametric study/Case list",

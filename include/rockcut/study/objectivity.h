@@ -47,10 +47,10 @@ namespace rockcut
     };
 
     /**
-     * The successive-level pairs of @p results: cases with the same chamfer
-     * and back-rake, one level apart in the study's list, both converged
-     * with their self-checks. The nominal MSE carries no error (the study
-     * does not keep one), so its change has none either.
+     * The successive-level pairs of @p results: cases with the same chamfer,
+     * back-rake and confining pressure, one level apart in the study's list,
+     * both converged with their self-checks. The nominal MSE carries no error
+     * (the study does not keep one), so its change has none either.
      */
     std::vector<LevelComparison>
     compare_levels(const std::vector<CaseResult> &results,

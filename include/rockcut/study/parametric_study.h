@@ -40,6 +40,21 @@ namespace rockcut
     };
 
     /**
+     * The parameters of one cutting run of a study: @p base with the case's
+     * chamfer, back-rake, groove level and confining pressure (the geostatic
+     * initial stress follows the pressure), the cut steps scaled to the
+     * level if 'Scale cut steps' is set, its output in @p directory
+     * without screen output, and for placement @p k of @p n_placements > 1
+     * a coarse mesh line k/N of a groove cell below the depth of cut.
+     */
+    RunParameters
+    case_parameters(const RunParameters &base,
+                    const StudyCase     &c,
+                    const unsigned int   k,
+                    const unsigned int   n_placements,
+                    const std::string   &directory);
+
+    /**
      * Run the cases of subsection "Parametric study": each is the cutting
      * run of @p parameters with its chamfer and back-rake, in
      * <output directory>/case_NN/ (case_NN_pK/ for its mesh placements,

@@ -13,7 +13,10 @@ namespace rockcut
   {
     using namespace dealii;
 
-    /** How the lists of chamfers and back-rakes make cases. */
+    /**
+     * How the lists of chamfers and back-rakes make geometries (every
+     * geometry then runs at every confining pressure of the study).
+     */
     enum class CaseList
     {
       /** Every chamfer with every back-rake. */
@@ -31,12 +34,14 @@ namespace rockcut
       double back_rake_angle = 0;
       /** Groove refinement levels of the case. */
       unsigned int groove_levels = 0;
+      /** Confining pressure of the case in Pa (compressive positive). */
+      double confining_pressure = 0;
     };
 
     /**
-     * Parameters of subsection "Parametric study": the chamfer sizes and
-     * back-rake angles to run, how they combine, and how many MPI ranks
-     * each case gets.
+     * Parameters of subsection "Parametric study": the chamfer sizes,
+     * back-rake angles and confining pressures to run, how they combine, and
+     * how many MPI ranks each case gets.
      */
     struct ParametricStudyParameters
     {
@@ -44,8 +49,13 @@ namespace rockcut
       std::vector<double> chamfer_sizes = {0.016 * 0.0254};
       /** Back-rake angles in rad. */
       std::vector<double> back_rake_angles = {20 * M_PI / 180};
-      /** How the lists combine. */
+      /** How the lists of chamfers and back-rakes combine. */
       CaseList case_list = CaseList::product;
+      /**
+       * Confining pressures in Pa at which every geometry runs (empty: the
+       * base run's 'Boundary conditions/Confining pressure' only).
+       */
+      std::vector<double> confining_pressures;
       /** Ranks per case (0: all ranks, cases one after another). */
       unsigned int ranks_per_case = 0;
       /**
@@ -70,11 +80,15 @@ namespace rockcut
       double objectivity_tolerance = 0.1;
 
       /**
-       * The cases, in order; without a list of groove levels every case
-       * has the base run's @p base_groove_levels.
+       * The cases, in order: for each geometry (chamfer and back-rake) each
+       * pressure, and for each pressure each groove level, so that the
+       * levels of one geometry and pressure are in a row. Without a list of
+       * groove levels every case has the base run's @p base_groove_levels,
+       * without a list of pressures the base run's @p base_pressure (Pa).
        */
       std::vector<StudyCase>
-      cases(const unsigned int base_groove_levels) const;
+      cases(const unsigned int base_groove_levels,
+            const double       base_pressure) const;
 
       /** Declare the entries of subsection "Parametric study". */
       static void
