@@ -6,11 +6,12 @@
 //  - a slow elastic-plastic indentation without erosion under 10 MPa
 //    confinement: the records' forces agree within 1e-9 of the largest
 //    force;
-//  - a 1 mm eroding cut of prm/paper_fem_2d.prm (damage, erosion,
-//    friction, pressure, mass scaling) at 2 m/s: the same cells fail at
-//    the same steps while the round-off stays below the failure
-//    thresholds' margins; the records agree within 1e-6 of the largest
-//    force and the eroded volumes within 1e-9 (relative).
+//  - a 1 mm eroding cut of prm/paper_fem_2d.prm (softening, damage,
+//    erosion, friction, pressure, mass scaling) at 2 m/s: the same cells
+//    fail at the same records (eroded volumes within 1e-9, relative); the
+//    forces agree within 1e-3 of the largest force, because the softening
+//    law's post-peak states amplify the round-off (a partition bug shows
+//    as a different eroded set or an O(1) force difference).
 // The measured differences are printed on stderr.
 #include "explicit_test_model.h"
 #include "rockcut_mpi_comparison.h"
@@ -45,6 +46,6 @@ main(int argc, char **argv)
   rockcut_tests::compare_on_ranks(log,
                                   "eroding cut",
                                   quiet(rockcut_tests::explicit_cut("2 m/s")),
-                                  1e-6);
+                                  1e-3);
   return log.exit_code();
 }

@@ -28,7 +28,7 @@ namespace rockcut_tests
    * stress keeps it elastic), with @p extra appended to the parameters.
    */
   inline rockcut::RunParameters
-  elastic_rock(const std::string &extra = "")
+  elastic_rock_parameters(const std::string &extra = "")
   {
     return rockcut::read_run_parameters_from_string(R"(
 subsection Material
@@ -86,11 +86,11 @@ end
       0.0);
   }
 
-  /** elastic_rock() without bulk viscosity: nothing dissipates. */
+  /** elastic_rock_parameters() without bulk viscosity: nothing dissipates. */
   inline rockcut::RunParameters
   undamped_elastic_rock()
   {
-    return elastic_rock(R"(
+    return elastic_rock_parameters(R"(
 subsection Solver
   subsection Explicit
     set Linear bulk viscosity    = 0
@@ -120,15 +120,32 @@ end
 
   /**
    * A rigid cylinder (2D 'sphere', R = 1 mm) pressed @p depth (with unit)
-   * into a 4 x 2 mm plane-strain block of Carthage limestone without damage
-   * at 2 m/s, one groove level (0.125 mm cells), explicit dynamics; append
-   * @p extra to change entries.
+   * into a 4 x 2 mm plane-strain block of Carthage limestone at 2 m/s, one
+   * groove level (0.125 mm cells), explicit dynamics; append @p extra to
+   * change entries. The rock is the shipped hardening table on a
+   * Drucker-Prager cone, without softening and tensile damage: a smooth
+   * response without a bifurcation, so that two integrators (or two
+   * partitions) of the same problem must agree to their own accuracy.
    */
   inline std::string
   explicit_indentation(const std::string &depth, const std::string &extra)
   {
     return small_sample_2d() +
            "include " SOURCE_DIR R"(/../prm/carthage_limestone.prm
+subsection Material
+  subsection Yield
+    set Surface = drucker prager
+  end
+  subsection Softening
+    set Enable softening = false
+  end
+  subsection Damage
+    set Enable damage = false
+    subsection Tension cut-off
+      set Tensile strength = 0 MPa
+    end
+  end
+end
 subsection Mesh refinement
   set Band depth margin = 0.3 mm
 end
@@ -147,6 +164,9 @@ subsection Loading
 end
 subsection Solver
   set Time integration = explicit
+  subsection Explicit
+    set Contact stiffness factor = 2
+  end
 end
 subsection Output
   set Visualization format = none

@@ -195,6 +195,7 @@ namespace rockcut
     InternalForceOperator<dim>::update_point(const unsigned int    c,
                                              const unsigned int    q,
                                              const Tensor<2, dim> &G,
+                                             const double          correction,
                                              const double          dv_mid,
                                              const double          dt,
                                              const double          length,
@@ -202,7 +203,8 @@ namespace rockcut
                                              OperatorTotals       &totals)
     {
       const unsigned int    index     = c * n_q + q;
-      const StrainIncrement increment = hughes_winget_increment<dim>(G);
+      StrainIncrement increment = hughes_winget_increment<dim>(G);
+      increment.strain += correction * unit_symmetric_tensor<3>();
       solver::PointHistory &point     = *history[index];
       strain[index] =
         rotate(strain[index], increment.rotation) + increment.strain;
@@ -221,7 +223,7 @@ namespace rockcut
       point.stress    = response.stress;
       point.plastic   = response.return_type != material::ReturnType::elastic;
       point.relative_yield_function =
-        response.yield_function / response.yield_stress;
+        material::relative_yield_function(response);
       if (point.plastic)
         ++totals.plastic_points;
       totals.max_relative_yield =
@@ -272,6 +274,9 @@ namespace rockcut
       double       rate   = 0;
       for (unsigned int a = 0; a < nodes; ++a)
         scratch.f[a] = Tensor<1, dim>();
+      // The kinematics of every point first: the mean dilatation needs the
+      // cell's mean volumetric increment before any stress is updated.
+      double volume_mid = 0, dilatation_mid = 0;
       for (unsigned int q = 0; q < n_q; ++q)
         {
           Tensor<2, dim> F = unit_symmetric_tensor<dim>(), H;
@@ -281,10 +286,10 @@ namespace rockcut
               F += outer_product(scratch.u[a], g);
               H += outer_product(scratch.du[a], g);
             }
-          const double         J     = determinant(F);
           const Tensor<2, dim> F_mid = F - 0.5 * H;
           const double         J_mid = determinant(F_mid);
-          if (!(J > 0) || (moving && !(J_mid > 0)))
+          scratch.ok[q] = determinant(F) > 0 && (!moving || J_mid > 0);
+          if (!scratch.ok[q])
             {
               // A releasing cell is on its way out: it may turn inside
               // out without making the run unstable; it stops pushing.
@@ -292,38 +297,58 @@ namespace rockcut
                 totals.healthy = false;
               continue;
             }
-          const double dv_mid = J_mid * weights[c * n_q + q];
+          scratch.F[q]      = F;
+          scratch.G[q]      = moving ? H * invert(F_mid) : Tensor<2, dim>();
+          scratch.dv_mid[q] = J_mid * weights[c * n_q + q];
+          volume_mid += scratch.dv_mid[q];
+          dilatation_mid += trace(scratch.G[q]) * scratch.dv_mid[q];
+        }
+      const bool bbar = parameters.mean_dilatation && volume_mid > 0;
+      if (bbar)
+        dilatation_mid /= volume_mid;
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          if (!scratch.ok[q])
+            continue;
+          // B-bar (Hughes 1980): the volumetric part of the increment is
+          // replaced by the cell's mean, shared by the three axes.
+          const double correction =
+            bbar ? (dilatation_mid - trace(scratch.G[q])) / 3 : 0.0;
+          const double dv_mid = scratch.dv_mid[q];
           if (mode == CellMode::update)
-            rate = std::min(
-              rate,
-              update_point(
-                c, q, H * invert(F_mid), dv_mid, dt, length, s, totals));
+            rate = std::min(rate,
+                            update_point(c,
+                                         q,
+                                         scratch.G[q],
+                                         correction,
+                                         dv_mid,
+                                         dt,
+                                         length,
+                                         s,
+                                         totals));
           else if (mode == CellMode::release)
             {
               // The law still answers the deformation (so a cell cut loose
               // does not push its nodes apart), its force scaled down.
               OperatorTotals point;
-              update_point(
-                c, q, H * invert(F_mid), dv_mid, dt, length, s, point);
+              update_point(c,
+                           q,
+                           scratch.G[q],
+                           correction,
+                           dv_mid,
+                           dt,
+                           length,
+                           s,
+                           point);
               const double mean = 0.5 * (previous_factor[c] + factor);
               totals.internal_work += mean * point.internal_work;
               totals.viscous_work += mean * point.viscous_work;
               totals.healthy = totals.healthy && point.healthy;
             }
-          SymmetricTensor<2, dim> sigma =
-            material::in_plane_part<dim>(history[c * n_q + q]->stress);
-          sigma -= viscous_pressure[c * n_q + q] * unit_symmetric_tensor<dim>();
-          sigma *= factor;
-          const Tensor<2, dim> F_inverse = invert(F);
-          scratch.dv[q]                  = J * weights[c * n_q + q];
-          for (unsigned int a = 0; a < nodes; ++a)
-            {
-              scratch.g[q * nodes + a] =
-                reference_gradient(c, q, a) * F_inverse;
-              scratch.f[a] +=
-                (sigma * scratch.g[q * nodes + a]) * scratch.dv[q];
-            }
+          add_point_forces(c, q, factor, scratch);
         }
+      if (bbar)
+        add_mean_dilatation_forces(scratch);
       for (unsigned int i = 0; i < n_dofs; ++i)
         scratch.fe[i] =
           -scratch.f[layout.node_of_dof[i]][layout.component_of_dof[i]];
@@ -334,6 +359,55 @@ namespace rockcut
           totals.stable_time_step =
             std::min(totals.stable_time_step,
                      cell_time_step(c) * viscosity_factor(length, s, rate));
+        }
+    }
+
+    template <int dim>
+    void
+    InternalForceOperator<dim>::add_point_forces(const unsigned int c,
+                                                 const unsigned int q,
+                                                 const double       factor,
+                                                 Scratch           &scratch)
+    {
+      const SymmetricTensor<2, 3> &stress = history[c * n_q + q]->stress;
+      const double                 q_visc = viscous_pressure[c * n_q + q];
+      SymmetricTensor<2, dim>      sigma  = material::in_plane_part<dim>(stress);
+      sigma -= q_visc * unit_symmetric_tensor<dim>();
+      sigma *= factor;
+      scratch.mean_stress[q]         = factor * (trace(stress) / 3 - q_visc);
+      const Tensor<2, dim> F_inverse = invert(scratch.F[q]);
+      scratch.dv[q] = determinant(scratch.F[q]) * weights[c * n_q + q];
+      for (unsigned int a = 0; a < nodes; ++a)
+        {
+          scratch.g[q * nodes + a] = reference_gradient(c, q, a) * F_inverse;
+          scratch.f[a] += (sigma * scratch.g[q * nodes + a]) * scratch.dv[q];
+        }
+    }
+
+    template <int dim>
+    void
+    InternalForceOperator<dim>::add_mean_dilatation_forces(Scratch &scratch)
+    {
+      // The work of the mean stress on the replaced volumetric part of each
+      // test function: f_a += sum_q dv_q p_q (g_bar_a - g_qa), with g_bar_a
+      // the cell's volume-weighted mean gradient of node a.
+      double volume = 0;
+      for (unsigned int q = 0; q < n_q; ++q)
+        if (scratch.ok[q])
+          volume += scratch.dv[q];
+      if (!(volume > 0))
+        return;
+      for (unsigned int a = 0; a < nodes; ++a)
+        {
+          Tensor<1, dim> g_bar;
+          for (unsigned int q = 0; q < n_q; ++q)
+            if (scratch.ok[q])
+              g_bar += scratch.g[q * nodes + a] * scratch.dv[q];
+          g_bar /= volume;
+          for (unsigned int q = 0; q < n_q; ++q)
+            if (scratch.ok[q])
+              scratch.f[a] += scratch.mean_stress[q] * scratch.dv[q] *
+                              (g_bar - scratch.g[q * nodes + a]);
         }
     }
 
@@ -353,6 +427,11 @@ namespace rockcut
       scratch.f.resize(nodes);
       scratch.g.resize(n_q * nodes);
       scratch.dv.resize(n_q);
+      scratch.dv_mid.resize(n_q);
+      scratch.mean_stress.resize(n_q);
+      scratch.ok.resize(n_q);
+      scratch.F.resize(n_q);
+      scratch.G.resize(n_q);
       scratch.fe.resize(layout.dofs_per_cell);
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         {

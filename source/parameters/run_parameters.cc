@@ -89,6 +89,7 @@ namespace rockcut
     loading.parse(prm);
     solver.parse(prm);
     explicit_solver.parse(prm);
+    explicit_solver.mean_dilatation = discretization.mean_dilatation;
     output.parse(prm);
     triaxial.parse(prm);
     calibration.parse(prm);

@@ -166,7 +166,7 @@ namespace rockcut
       point.stress  = response.stress;
       point.plastic = response.return_type != material::ReturnType::elastic;
       point.relative_yield_function =
-        response.yield_function / response.yield_stress;
+        material::relative_yield_function(response);
       if (point.plastic)
         ++local_statistics.n_plastic;
       if (response.return_type == material::ReturnType::apex)

@@ -58,6 +58,12 @@ namespace rockcut
        * first one (a collapsing cell).
        */
       double minimum_time_step_fraction = 1e-3;
+      /**
+       * The mean-dilatation (B-bar) treatment of Q1 cells, copied from
+       * 'Discretization/Mean dilatation' so that both solvers discretise
+       * the same way.
+       */
+      bool mean_dilatation = false;
 
       /** Declare the entries of subsection "Solver/Explicit". */
       static void

@@ -163,7 +163,9 @@ namespace rockcut
       struct Scratch
       {
         std::vector<Tensor<1, dim>> u, du, f, g;
-        std::vector<double>         dv, fe;
+        std::vector<double>         dv, dv_mid, mean_stress, fe;
+        std::vector<char>           ok;
+        std::vector<Tensor<2, dim>> F, G;
       };
 
       /** Add -f_int of owned cell @p c to @p force. */
@@ -178,8 +180,27 @@ namespace rockcut
                   VectorType        &force);
 
       /**
+       * Add the forces of the stress of point @p q of cell @p c (times the
+       * release @p factor) at the current shape scratch.F[q] to scratch.f;
+       * sets the point's current gradients, volume and mean stress.
+       */
+      void
+      add_point_forces(const unsigned int c,
+                       const unsigned int q,
+                       const double       factor,
+                       Scratch           &scratch);
+
+      /**
+       * Add the mean-dilatation (B-bar) part of the cell's forces, from the
+       * points' mean stresses and gradients that add_point_forces() set.
+       */
+      void
+      add_mean_dilatation_forces(Scratch &scratch);
+
+      /**
        * Update the stress of point @p q of cell @p c for the increment
-       * gradient @p G over @p dt (midpoint volume @p dv_mid) and set its
+       * gradient @p G, its volumetric part corrected by @p correction on
+       * each axis (mean dilatation), over @p dt (midpoint volume @p dv_mid) and set its
        * bulk viscosity from the cell's length @p length and scaling @p s;
        * returns the volumetric strain rate.
        */
@@ -187,6 +208,7 @@ namespace rockcut
       update_point(const unsigned int    c,
                    const unsigned int    q,
                    const Tensor<2, dim> &G,
+                   const double          correction,
                    const double          dv_mid,
                    const double          dt,
                    const double          length,

@@ -8,6 +8,7 @@
 #include <rockcut/material/damage.h>
 #include <rockcut/material/elasticity.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rockcut
@@ -66,6 +67,20 @@ namespace rockcut
       /** The current uniaxial compressive strength sigma_c in Pa. */
       double yield_stress = 0;
     };
+
+    /**
+     * The yield function of @p response over a stress scale that does not
+     * vanish when the cohesion has softened away: the larger of sigma_c and
+     * the norm of the stress (1 Pa at least). 0 on the surface, positive
+     * outside it.
+     */
+    inline double
+    relative_yield_function(const MaterialResponse &response)
+    {
+      const double scale =
+        std::max({response.yield_stress, response.stress.norm(), 1.0});
+      return response.yield_function / scale;
+    }
 
     /**
      * A small-strain plasticity model: the stress is
