@@ -150,7 +150,10 @@ namespace rockcut
       // The mirror-consistent difference tangent (RockLaw) keeps Newton's
       // iterates symmetric to rounding; the bound allows the Newton
       // tolerance (relative to the force scale), to which equilibrium holds.
-      const double symmetry_bound = std::max(p.solver.relative_tolerance, 1e-6);
+      // The explicit engine has no tolerance: its round-off, amplified by
+      // the softening law's post-peak states, is bounded at 1e-4.
+      const double symmetry_bound =
+        penalty ? 1e-4 : std::max(p.solver.relative_tolerance, 1e-6);
       if (symmetric)
         checks.push_back({"lateral force vanishes by symmetry (|Fl|/|F|)",
                           lateral,
