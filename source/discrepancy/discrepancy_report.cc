@@ -143,6 +143,9 @@ namespace rockcut
       out << std::setprecision(10) << "{\n  \"named_effects\": [";
       for (unsigned int i = 0; i < result.named_effects.size(); ++i)
         out << (i ? ", " : "") << quoted(result.named_effects[i]);
+      out << "],\n  \"tentative_effects\": [";
+      for (unsigned int i = 0; i < result.tentative_effects.size(); ++i)
+        out << (i ? ", " : "") << quoted(result.tentative_effects[i]);
       out << "],\n  \"chi2_per_dof_before\": " << result.chi2_per_dof_before
           << ",\n  \"chi2_per_dof_after\": " << result.chi2_per_dof_after
           << ",\n  \"noise_band\": " << result.noise_band

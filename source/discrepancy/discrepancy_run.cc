@@ -245,6 +245,13 @@ namespace rockcut
             std::cout << " '" << e << "'";
           if (result.named_effects.empty())
             std::cout << " none";
+          if (!result.tentative_effects.empty())
+            {
+              std::cout << "\ntentative (the misfit stays outside the noise "
+                           "band):";
+              for (const auto &e : result.tentative_effects)
+                std::cout << " '" << e << "'";
+            }
           std::cout << "\nverdict: " << result.verdict << "\nresults in "
                     << directory << std::endl;
         }

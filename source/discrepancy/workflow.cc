@@ -341,6 +341,10 @@ namespace rockcut
               blocks += (blocks.empty() ? "" : ", ") + b.block;
           result.verdict = "UNEXPLAINED discrepancy in blocks " +
                            (blocks.empty() ? std::string("(all)") : blocks);
+          // An effect that improves the fit of a model which still misses
+          // the data is no explanation: it is only a tentative name.
+          result.tentative_effects = result.named_effects;
+          result.named_effects.clear();
         }
       return result;
     }

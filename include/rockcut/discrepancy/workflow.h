@@ -87,10 +87,21 @@ namespace rockcut
     /** The outcome of the workflow. */
     struct WorkflowResult
     {
-      FitResult                base_fit;
-      FitResult                final_fit;
-      std::vector<Round>       rounds;
+      FitResult          base_fit;
+      FitResult          final_fit;
+      std::vector<Round> rounds;
+      /**
+       * The effects named: accepted in turn and, together, leaving a misfit
+       * within the noise band. When the final misfit stays outside it, the
+       * accepted effects did not explain the data and are not named.
+       */
       std::vector<std::string> named_effects;
+      /**
+       * The effects accepted by their likelihood-ratio tests while the final
+       * misfit stayed outside the noise band (a model missing something the
+       * library does not hold): reported, not named.
+       */
+      std::vector<std::string> tentative_effects;
       std::vector<BlockMisfit> blocks_before, blocks_after;
       double                   chi2_per_dof_before = 0, chi2_per_dof_after = 0;
       /** Upper end of the noise band of chi^2/nu at the end. */
