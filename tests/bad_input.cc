@@ -194,8 +194,9 @@ main(int argc, char **argv)
   check_case(log,
              "erosion without damage",
              "subsection Material\n subsection Damage\n  set Enable damage = "
-             "false\n end\nend\nsubsection Erosion\n set Enable erosion = "
-             "true\n set Distortion limit = 0\nend",
+             "false\n  subsection Tension cut-off\n   set Tensile strength = "
+             "0 MPa\n  end\n end\nend\nsubsection Erosion\n set Enable "
+             "erosion = true\n set Distortion limit = 0\nend",
              {"Erosion/Enable erosion", "Enable damage"});
   check_case(log,
              "steady window neither auto nor a fraction",

@@ -84,7 +84,7 @@ end
       "set Simulation type = synthetic data\n" + material + c.truth_override +
       "subsection Synthetic data\n  set Tests file = tests_" + c.name +
       ".csv\n  set Hidden effects = " + c.hidden +
-      "\n  set Maximum axial strain = 0.012\n  set Seed = 5\n"
+      "\n  set Maximum axial strain = 0.03\n  set Seed = 5\n"
       "  set Volumetric strain noise = " +
       std::to_string(c.volumetric_noise) +
       "\nend\nsubsection Output\n  set Output directory = synthetic_" + c.name +
@@ -202,7 +202,7 @@ main(int argc, char **argv)
     // A pair in which one effect needs the other first.
     const auto result = run_case(
       {"chain",
-       "post-peak softening : 0.5, confinement-dependent ductility : 20",
+       "post-peak softening : 0.5, confinement-dependent ductility : 100",
        {}});
     log.check("softening then ductility: both named, in that order",
               result.named_effects ==

@@ -1,11 +1,11 @@
 // Explicit against quasi-static on a slow indentation without erosion: a
 // rigid cylinder (2D 'sphere', R = 1 mm) pressed 0.1 mm into a 4 x 2 mm
 // plane-strain block of Carthage limestone (Drucker-Prager with the shipped
-// hardening table, no softening or damage, no erosion), sides on rollers. The quasi-static run (10 Newton load
-// steps, exact contact by the active set) is the reference; the explicit
-// run moves the cylinder at 2 m/s (0.04 % of the P-wave speed, over about
-// 30 periods of the block's lowest mode) with penalty contact (stiffness
-// factor 2). Checks:
+// hardening table, no softening or damage, no erosion), sides on rollers. The
+// quasi-static run (10 Newton load steps, exact contact by the active set) is
+// the reference; the explicit run moves the cylinder at 2 m/s (0.04 % of the
+// P-wave speed, over about 30 periods of the block's lowest mode) with penalty
+// contact (stiffness factor 2). Checks:
 //  - the contact force at depths 0.05, 0.08 and 0.1 mm agrees with the
 //    quasi-static one within 5 % (measured 3.6, 1.7 and 2.0 %: the penalty
 //    lets the rock surface lag the cylinder by its penetration, 1.5 to
@@ -47,8 +47,8 @@ namespace
     RunParameters p =
       read_run_parameters_from_string(rockcut_tests::explicit_indentation(
         "0.1 mm",
-        "subsection Solver\n set Time integration = " +
-          integration + "\nend\n"));
+        "subsection Solver\n set Time integration = " + integration +
+          "\nend\n"));
     p.output.screen = false;
     return solver::run_simulation(p, MPI_COMM_WORLD, false);
   }

@@ -132,7 +132,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log               log;
-  const RunParameters              p   = rockcut_tests::elastic_rock_parameters();
+  const RunParameters              p = rockcut_tests::elastic_rock_parameters();
   const material::RockLaw          law = material::make_rock_law(p.material);
   {
     auto block =

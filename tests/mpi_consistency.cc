@@ -1,13 +1,11 @@
-// The smoke cases prm/smoke_2d.prm and prm/smoke_3d.prm, and a short cut of
-// prm/paper_fem_2d.prm with damage, erosion and friction, give the same
-// forces on 2 ranks as on 1: the relative difference at every step stays
-// below 1e-6 for the smoke cases and below 10 times the Newton tolerance
-// (1e-4) for the eroding cut, whose softening amplifies round-off up to the
-// tolerance its solves are converged to (it measured 7e-6 with the fixed
-// tension length). The cut must also erode the same volume at every step
-// (relative 1e-9): the erosion decisions do not depend on the partition.
-// The test runs each case on MPI_COMM_WORLD (2 ranks) and then on a
-// communicator holding rank 0 alone.
+// The implicit engine on 2 ranks against 1: the smoke cases
+// prm/smoke_2d.prm and prm/smoke_3d.prm run quasi-statically on a law that
+// Newton carries (the shipped hardening on a Drucker-Prager cone, without
+// softening or damage) give the same forces at every step on 2 ranks as on
+// 1, within 1e-6 relative. The explicit engine's cases (with softening,
+// damage and erosion) are tests/explicit_mpi_consistency. The test runs
+// each case on MPI_COMM_WORLD (2 ranks) and then on a communicator holding
+// rank 0 alone.
 #include "rockcut_mpi_comparison.h"
 
 using namespace rockcut;
@@ -39,15 +37,14 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
-  compare(log, "smoke_2d");
-  compare(log, "smoke_3d");
-  // A short cut with damage, erosion and friction: the erosion decisions
-  // and hence the forces must not depend on the partition.
-  compare(log,
-          "paper_fem_2d",
-          "subsection Cutter\n set Cut length = 1.4 mm\nend\n"
-          "subsection Loading\n set Cut steps = 28\nend\n"
-          "subsection Output\n set Visualization format = none\nend\n",
-          1e-4);
+  const std::string                        implicit =
+    "subsection Solver\n set Time integration = quasi-static\nend\n"
+    "subsection Material\n subsection Yield\n  set Surface = drucker "
+    "prager\n end\n subsection Softening\n  set Enable softening = false\n"
+    " end\n subsection Damage\n  set Enable damage = false\n  subsection "
+    "Tension cut-off\n   set Tensile strength = 0 MPa\n  end\n end\nend\n"
+    "subsection Output\n set Visualization format = none\nend\n";
+  compare(log, "smoke_2d", implicit);
+  compare(log, "smoke_3d", implicit);
   return log.exit_code();
 }

@@ -30,6 +30,14 @@ namespace
       << "include " SOURCE_DIR "/../prm/smoke_2d.prm\n"
       << "subsection Loading\n set Indentation steps = 2\n"
       << " set Cut steps = 1\nend\n"
+      // The load steps' files, on a law without softening or damage that
+      // Newton carries in two indentation steps.
+      << "subsection Solver\n set Time integration = quasi-static\nend\n"
+      << "subsection Material\n subsection Yield\n  set Surface = drucker "
+         "prager\n end\n subsection Softening\n  set Enable softening = "
+         "false\n end\n subsection Damage\n  set Enable damage = false\n"
+         "  subsection Tension cut-off\n   set Tensile strength = 0 MPa\n"
+         "  end\n end\nend\n"
       << "subsection Output\n set Output directory = results\n"
       << " set Visualization format = " << format << "\nend\n";
     const std::string command =

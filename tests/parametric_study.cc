@@ -58,8 +58,13 @@ namespace
       // No damage and no softening: the solution path stays unique, and the
       // shrunk cut converges with the current rock law (with them on, the
       // smoke cut stops or fails its admissibility check; the test asserts
-      // the study, not the rock law).
-      << "subsection Material\n subsection Softening\n  set Enable softening "
+      // the study, not the rock law). The load steps of the implicit engine
+      // are what the groove levels' cut steps scale; the Drucker-Prager
+      // cone's consistent tangent converges Newton to round-off, so that
+      // the concurrent and sequential runs agree to 1e-6.
+      << "subsection Solver\n set Time integration = quasi-static\nend\n"
+      << "subsection Material\n subsection Yield\n  set Surface = drucker "
+         "prager\n end\n subsection Softening\n  set Enable softening "
          "= false\n end\n subsection Damage\n  set Enable damage = false\n "
          " subsection Tension cut-off\n   set Tensile strength = 0\n  end\n "
          "end\nend\n"

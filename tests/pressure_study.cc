@@ -15,7 +15,8 @@
 //    cases at the same pressure.
 //  - A study on a shrunk cut (a 4 x 2 mm sample of 0.25 mm groove cells, a
 //    1 mm cut in 8 steps; no tension damage and no softening, and cells
-//    removed by the distortion limit, so that the cheap cut converges and
+//    removed by the distortion limit, quasi-static, so that the cheap cut
+//    converges and
 //    removes rock, giving an MSE: the test asserts the study's machinery,
 //    not the cut's physics) at 1000, 0 and 3000 psi (in that order) with 2
 //    mesh placements: each run's parameters hold its case's pressure and
@@ -235,6 +236,9 @@ subsection Cutter
   set Cut length       = 1 mm
 end
 subsection Material
+  subsection Yield
+    set Surface = drucker prager
+  end
   subsection Softening
     set Enable softening = false
   end
@@ -247,6 +251,9 @@ subsection Material
 end
 subsection Erosion
   set Distortion limit = 0.05
+end
+subsection Solver
+  set Time integration = quasi-static
 end
 subsection Loading
   set Cut steps = 8

@@ -202,10 +202,10 @@ namespace rockcut
                                              const double          s,
                                              OperatorTotals       &totals)
     {
-      const unsigned int    index     = c * n_q + q;
-      StrainIncrement increment = hughes_winget_increment<dim>(G);
+      const unsigned int index     = c * n_q + q;
+      StrainIncrement    increment = hughes_winget_increment<dim>(G);
       increment.strain += correction * unit_symmetric_tensor<3>();
-      solver::PointHistory &point     = *history[index];
+      solver::PointHistory &point = *history[index];
       strain[index] =
         rotate(strain[index], increment.rotation) + increment.strain;
       if (!std::isfinite(strain[index].norm()))
@@ -316,30 +316,17 @@ namespace rockcut
             bbar ? (dilatation_mid - trace(scratch.G[q])) / 3 : 0.0;
           const double dv_mid = scratch.dv_mid[q];
           if (mode == CellMode::update)
-            rate = std::min(rate,
-                            update_point(c,
-                                         q,
-                                         scratch.G[q],
-                                         correction,
-                                         dv_mid,
-                                         dt,
-                                         length,
-                                         s,
-                                         totals));
+            rate = std::min(
+              rate,
+              update_point(
+                c, q, scratch.G[q], correction, dv_mid, dt, length, s, totals));
           else if (mode == CellMode::release)
             {
               // The law still answers the deformation (so a cell cut loose
               // does not push its nodes apart), its force scaled down.
               OperatorTotals point;
-              update_point(c,
-                           q,
-                           scratch.G[q],
-                           correction,
-                           dv_mid,
-                           dt,
-                           length,
-                           s,
-                           point);
+              update_point(
+                c, q, scratch.G[q], correction, dv_mid, dt, length, s, point);
               const double mean = 0.5 * (previous_factor[c] + factor);
               totals.internal_work += mean * point.internal_work;
               totals.viscous_work += mean * point.viscous_work;
@@ -371,7 +358,7 @@ namespace rockcut
     {
       const SymmetricTensor<2, 3> &stress = history[c * n_q + q]->stress;
       const double                 q_visc = viscous_pressure[c * n_q + q];
-      SymmetricTensor<2, dim>      sigma  = material::in_plane_part<dim>(stress);
+      SymmetricTensor<2, dim>      sigma = material::in_plane_part<dim>(stress);
       sigma -= q_visc * unit_symmetric_tensor<dim>();
       sigma *= factor;
       scratch.mean_stress[q]         = factor * (trace(stress) / 3 - q_visc);

@@ -200,9 +200,9 @@ namespace rockcut
       /**
        * Update the stress of point @p q of cell @p c for the increment
        * gradient @p G, its volumetric part corrected by @p correction on
-       * each axis (mean dilatation), over @p dt (midpoint volume @p dv_mid) and set its
-       * bulk viscosity from the cell's length @p length and scaling @p s;
-       * returns the volumetric strain rate.
+       * each axis (mean dilatation), over @p dt (midpoint volume @p dv_mid) and
+       * set its bulk viscosity from the cell's length @p length and scaling @p
+       * s; returns the volumetric strain rate.
        */
       double
       update_point(const unsigned int    c,
