@@ -151,9 +151,11 @@ namespace rockcut
       // iterates symmetric to rounding; the bound allows the Newton
       // tolerance (relative to the force scale), to which equilibrium holds.
       // The explicit engine has no tolerance: its round-off, amplified by
-      // the softening law's post-peak states, is bounded at 1e-4.
+      // the softening law's post-peak states and the erosion thresholds, is
+      // bounded at 1e-3 (as between partitions,
+      // tests/explicit_mpi_consistency).
       const double symmetry_bound =
-        penalty ? 1e-4 : std::max(p.solver.relative_tolerance, 1e-6);
+        penalty ? 1e-3 : std::max(p.solver.relative_tolerance, 1e-6);
       if (symmetric)
         checks.push_back({"lateral force vanishes by symmetry (|Fl|/|F|)",
                           lateral,
