@@ -122,30 +122,16 @@ end
    * A rigid cylinder (2D 'sphere', R = 1 mm) pressed @p depth (with unit)
    * into a 4 x 2 mm plane-strain block of Carthage limestone at 2 m/s, one
    * groove level (0.125 mm cells), explicit dynamics; append @p extra to
-   * change entries. The rock is the shipped hardening table on a
-   * Drucker-Prager cone, without softening and tensile damage: a smooth
-   * response without a bifurcation, so that two integrators (or two
-   * partitions) of the same problem must agree to their own accuracy.
+   * change entries. The rock is smooth_rock(), so that two integrators
+   * (or two partitions) of the same problem must agree to their own
+   * accuracy.
    */
   inline std::string
   explicit_indentation(const std::string &depth, const std::string &extra)
   {
     return small_sample_2d() +
-           "include " SOURCE_DIR R"(/../prm/carthage_limestone.prm
-subsection Material
-  subsection Yield
-    set Surface = drucker prager
-  end
-  subsection Softening
-    set Enable softening = false
-  end
-  subsection Damage
-    set Enable damage = false
-    subsection Tension cut-off
-      set Tensile strength = 0 MPa
-    end
-  end
-end
+           "include " SOURCE_DIR "/../prm/carthage_limestone.prm\n" +
+           smooth_rock() + R"(
 subsection Mesh refinement
   set Band depth margin = 0.3 mm
 end

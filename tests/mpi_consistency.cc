@@ -38,11 +38,8 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
   const std::string                        implicit =
-    "subsection Solver\n set Time integration = quasi-static\nend\n"
-    "subsection Material\n subsection Yield\n  set Surface = drucker "
-    "prager\n end\n subsection Softening\n  set Enable softening = false\n"
-    " end\n subsection Damage\n  set Enable damage = false\n  subsection "
-    "Tension cut-off\n   set Tensile strength = 0 MPa\n  end\n end\nend\n"
+    "subsection Solver\n set Time integration = quasi-static\nend\n" +
+    rockcut_tests::smooth_rock() +
     "subsection Output\n set Visualization format = none\nend\n";
   compare(log, "smoke_2d", implicit);
   compare(log, "smoke_3d", implicit);

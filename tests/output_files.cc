@@ -33,11 +33,7 @@ namespace
       // The load steps' files, on a law without softening or damage that
       // Newton carries in two indentation steps.
       << "subsection Solver\n set Time integration = quasi-static\nend\n"
-      << "subsection Material\n subsection Yield\n  set Surface = drucker "
-         "prager\n end\n subsection Softening\n  set Enable softening = "
-         "false\n end\n subsection Damage\n  set Enable damage = false\n"
-         "  subsection Tension cut-off\n   set Tensile strength = 0 MPa\n"
-         "  end\n end\nend\n"
+      << rockcut_tests::smooth_rock()
       << "subsection Output\n set Output directory = results\n"
       << " set Visualization format = " << format << "\nend\n";
     const std::string command =

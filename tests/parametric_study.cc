@@ -63,11 +63,7 @@ namespace
       // cone's consistent tangent converges Newton to round-off, so that
       // the concurrent and sequential runs agree to 1e-6.
       << "subsection Solver\n set Time integration = quasi-static\nend\n"
-      << "subsection Material\n subsection Yield\n  set Surface = drucker "
-         "prager\n end\n subsection Softening\n  set Enable softening "
-         "= false\n end\n subsection Damage\n  set Enable damage = false\n "
-         " subsection Tension cut-off\n   set Tensile strength = 0\n  end\n "
-         "end\nend\n"
+      << rockcut_tests::smooth_rock()
       << "subsection Output\n set Output directory = " << directory
       << "\n set Existing directory = overwrite\n"
       << " set Visualization format = none\n set Screen output = test\nend\n";

@@ -235,20 +235,8 @@ subsection Cutter
   set Initial position = -0.5 mm
   set Cut length       = 1 mm
 end
-subsection Material
-  subsection Yield
-    set Surface = drucker prager
-  end
-  subsection Softening
-    set Enable softening = false
-  end
-  subsection Damage
-    set Enable damage = false
-    subsection Tension cut-off
-      set Tensile strength = 0
-    end
-  end
-end
+)" + rockcut_tests::smooth_rock() +
+           R"(
 subsection Erosion
   set Distortion limit = 0.05
 end

@@ -186,6 +186,34 @@ end
 )";
   }
 
+  /**
+   * The shipped hardening table on a Drucker-Prager cone, without softening
+   * and tensile damage: a smooth law without a bifurcation, which Newton
+   * carries and on which two integrators or two partitions of one problem
+   * must agree to their own accuracy. Append it after the material's
+   * include.
+   */
+  inline std::string
+  smooth_rock()
+  {
+    return R"(
+subsection Material
+  subsection Yield
+    set Surface = drucker prager
+  end
+  subsection Softening
+    set Enable softening = false
+  end
+  subsection Damage
+    set Enable damage = false
+    subsection Tension cut-off
+      set Tensile strength = 0 MPa
+    end
+  end
+end
+)";
+  }
+
   /** Damage and element erosion switched on (their default settings). */
   inline std::string
   damage_and_erosion()

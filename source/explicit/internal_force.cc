@@ -218,12 +218,9 @@ namespace rockcut
         rotate(point.stress, increment.rotation);
       const material::MaterialResponse response = law.evaluate_stress(
         strain[index], point.committed, initial_stress, dt, element_length[c]);
+      // No iterations: the answer is committed at once.
+      point.record(response);
       point.committed = response.state;
-      point.trial     = response.state;
-      point.stress    = response.stress;
-      point.plastic   = response.return_type != material::ReturnType::elastic;
-      point.relative_yield_function =
-        material::relative_yield_function(response);
       if (point.plastic)
         ++totals.plastic_points;
       totals.max_relative_yield =

@@ -162,11 +162,7 @@ namespace rockcut
       PointHistory                     &point,
       const material::MaterialResponse &response)
     {
-      point.trial   = response.state;
-      point.stress  = response.stress;
-      point.plastic = response.return_type != material::ReturnType::elastic;
-      point.relative_yield_function =
-        material::relative_yield_function(response);
+      point.record(response);
       if (point.plastic)
         ++local_statistics.n_plastic;
       if (response.return_type == material::ReturnType::apex)

@@ -46,6 +46,19 @@ namespace rockcut
       double relative_yield_function = 0;
       /** Whether the current iterate yields here. */
       bool plastic = false;
+
+      /**
+       * Take the rock law's answer @p response as the current iterate: its
+       * state, stress, whether it yields and its relative yield function.
+       */
+      void
+      record(const material::MaterialResponse &response)
+      {
+        trial   = response.state;
+        stress  = response.stress;
+        plastic = response.return_type != material::ReturnType::elastic;
+        relative_yield_function = material::relative_yield_function(response);
+      }
     };
 
     /**
