@@ -158,6 +158,41 @@ namespace
                   ")");
   }
 
+  /**
+   * Compression to past the peak under a lateral tension t below f_t: the
+   * dilatant shear extends the point laterally while the major stress is
+   * +t, but that is no crack opening, so the tensile history stays below
+   * f_t/E and no damage grows.
+   */
+  void
+  check_compression_under_lateral_tension(rockcut_tests::Log &log,
+                                          const double        t)
+  {
+    const double length = 0.15e-3;
+    const auto   law    = material::make_rock_law(make_parameters(length));
+    const auto path = material::TriaxialDriver(law, length).run(-t, 0.02, 4000);
+    double     max_kappa = 0, max_damage = 0, max_plastic = 0;
+    for (const auto &point : path)
+      {
+        max_kappa  = std::max(max_kappa, point.state.damage.tensile_kappa);
+        max_damage = std::max(max_damage, point.state.damage.damage);
+        max_plastic =
+          std::max(max_plastic, point.state.equivalent_plastic_strain);
+      }
+    const std::string tag = "compression under a lateral tension of " +
+                            rockcut_tests::rounded(t / 1e6) + " MPa";
+    log.check(tag + ": the point yields",
+              max_plastic > 0.01,
+              "(kappa " + rockcut_tests::rounded(max_plastic) + ")");
+    log.check(tag + ": the tensile history stays below f_t/E",
+              max_kappa < f_t / 50e9,
+              "(kappa_t E/f_t = " +
+                rockcut_tests::rounded(max_kappa * 50e9 / f_t) + ")");
+    log.check(tag + ": no tensile damage",
+              max_damage == 0,
+              "(D = " + rockcut_tests::rounded(max_damage) + ")");
+  }
+
   /** Post-peak work of uniaxial compression = sigma_c De_0 / 2. */
   void
   check_compression(rockcut_tests::Log &log)
@@ -199,6 +234,7 @@ main(int argc, char **argv)
   for (const double element_length : {0.05e-3, 0.4e-3})
     check_tension(log, element_length, 0.2e-3);
   check_confined_tension(log, 20.684e6);
+  check_compression_under_lateral_tension(log, 0.2 * f_t);
   check_compression(log);
   return log.exit_code();
 }

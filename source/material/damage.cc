@@ -189,14 +189,22 @@ namespace rockcut
       // face of a uniaxial test) is not tension.
       if (sigma_1 > 1e-9 * parameters.tensile_strength)
         {
-          // The plastic strain counts towards the crack only while the
-          // major principal stress is tensile, along its direction.
-          const Tensor<1, 3> n =
-            eigenvectors(effective_stress,
-                         SymmetricTensorEigenvectorMethod::jacobi)[0]
-              .second;
-          state.tensile_plastic_strain +=
-            std::max(0.0, n * (plastic_strain_increment * n));
+          // The plastic strain opens the crack only once the crack has
+          // started (kappa past kappa_0, reached by the stress itself):
+          // the dilatant extension of compressive shear, whose major
+          // stress sits barely above zero, is no crack opening.
+          const double kappa_0 = parameters.tensile_strength / youngs_modulus;
+          const bool   cracked = committed.tensile_kappa > kappa_0 ||
+                               sigma_1 >= parameters.tensile_strength;
+          if (cracked)
+            {
+              const Tensor<1, 3> n =
+                eigenvectors(effective_stress,
+                             SymmetricTensorEigenvectorMethod::jacobi)[0]
+                  .second;
+              state.tensile_plastic_strain +=
+                std::max(0.0, n * (plastic_strain_increment * n));
+            }
           const double measure =
             sigma_1 / youngs_modulus + state.tensile_plastic_strain;
           if (measure > committed.tensile_kappa)

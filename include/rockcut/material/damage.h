@@ -55,7 +55,8 @@ namespace rockcut
        * The tensile history kappa: the largest value so far of
        * <sigma_1>/E + e_t, sigma_1 the major principal effective stress and
        * e_t the plastic strain accumulated along the major principal
-       * direction while sigma_1 was tensile.
+       * direction while sigma_1 was tensile after the crack had started
+       * (sigma_1 reached f_t).
        */
       double tensile_kappa = 0;
       /** e_t, the plastic strain accumulated in tension. */
@@ -80,7 +81,9 @@ namespace rockcut
      *   D_t = 1 - f_t (eps_f - kappa)/((eps_f - kappa_0) sigma_1),
      * which softens uniaxial tension linearly from f_t to 0 at eps_f and
      * dissipates G_t/L per unit volume. kappa grows only while sigma_1 is
-     * tensile, so compressive shear leaves the tensile strength intact.
+     * tensile, and the plastic strain counts only once sigma_1 has reached
+     * f_t, so compressive shear (whose dilatancy extends the point along a
+     * major stress barely above zero) leaves the tensile strength intact.
      * D_t is capped at D_max; with a viscosity eta the applied damage
      * follows dD/dt = (D_t - D)/eta (backward Euler).
      */
