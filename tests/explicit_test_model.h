@@ -162,10 +162,11 @@ end
 
   /**
    * prm/paper_fem_2d.prm (damage, erosion, friction, pressure) with a 1 mm
-   * cut at @p speed, explicit, mass-scaled to a 0.1 us step.
+   * cut at @p speed, explicit, mass-scaled to a 0.1 us step, with the
+   * entries of @p extra appended.
    */
   inline std::string
-  explicit_cut(const std::string &speed)
+  explicit_cut(const std::string &speed, const std::string &extra = "")
   {
     return "include " SOURCE_DIR R"(/../prm/paper_fem_2d.prm
 subsection Cutter
@@ -184,7 +185,7 @@ end
 subsection Output
   set Visualization format = none
 end
-)";
+)" + extra;
   }
 
   /** The support point and the component of each owned dof (Q1). */

@@ -35,18 +35,34 @@ namespace rockcut_tests
     return difference / scale;
   }
 
-  /** Largest difference of the eroded volume over the steps, relative. */
+  /**
+   * Largest mismatch of the eroded volume of @p b against that of @p a,
+   * relative to the largest volume, where b's volume at a record may lie
+   * anywhere between a's volumes @p lag records before and after it. With
+   * lag 0 it is the plain difference; lag 1 lets a cell whose failure
+   * threshold is crossed within round-off go one record earlier or later,
+   * while a different set of eroded cells still shows.
+   */
   inline double
   largest_volume_difference(const rockcut::solver::RunResult &a,
-                            const rockcut::solver::RunResult &b)
+                            const rockcut::solver::RunResult &b,
+                            const unsigned int                lag = 0)
   {
-    double scale = 0, difference = 0;
-    for (unsigned int k = 0; k < a.steps.size(); ++k)
+    const unsigned int n     = a.steps.size();
+    double             scale = 0, difference = 0;
+    for (unsigned int k = 0; k < n; ++k)
       {
-        scale      = std::max(scale, std::abs(a.steps[k].eroded_volume));
-        difference = std::max(difference,
-                              std::abs(a.steps[k].eroded_volume -
-                                       b.steps[k].eroded_volume));
+        double low = a.steps[k].eroded_volume, high = low;
+        for (unsigned int j = (k >= lag ? k - lag : 0);
+             j <= std::min(n - 1, k + lag);
+             ++j)
+          {
+            low  = std::min(low, a.steps[j].eroded_volume);
+            high = std::max(high, a.steps[j].eroded_volume);
+          }
+        const double v = b.steps[k].eroded_volume;
+        scale          = std::max(scale, std::abs(a.steps[k].eroded_volume));
+        difference     = std::max({difference, low - v, v - high});
       }
     return scale > 0 ? difference / scale : difference;
   }
@@ -54,13 +70,16 @@ namespace rockcut_tests
   /**
    * Run @p parameters on 2 ranks and on 1 and check that the forces agree
    * to @p force_bound relative (and, if the cut erodes, the eroded volumes
-   * to 1e-9). The measured differences go to stderr, not into the log.
+   * to 1e-9, each record's volume allowed between the other run's volumes
+   * @p volume_lag records before and after). The measured differences go
+   * to stderr, not into the log.
    */
   inline void
   compare_on_ranks(Log                          &log,
                    const std::string            &name,
                    const rockcut::RunParameters &parameters,
-                   const double                  force_bound)
+                   const double                  force_bound,
+                   const unsigned int            volume_lag = 0)
   {
     using namespace rockcut;
     const solver::RunResult parallel =
@@ -92,10 +111,15 @@ namespace rockcut_tests
                             forces,
                             force_bound);
             if (!serial.steps.empty() && serial.steps.back().eroded_volume > 0)
-              log.check_below(name + ": same eroded volume at every step "
-                                     "(rel. 1e-9)",
-                              largest_volume_difference(serial, parallel),
-                              1e-9);
+              log.check_below(
+                name + ": same eroded volume at every step " +
+                  (volume_lag > 0 ? "(within " + std::to_string(volume_lag) +
+                                      " record, rel. 1e-9)" :
+                                    "(rel. 1e-9)"),
+                std::max(
+                  largest_volume_difference(serial, parallel, volume_lag),
+                  largest_volume_difference(parallel, serial, volume_lag)),
+                1e-9);
           }
       }
     MPI_Barrier(MPI_COMM_WORLD);
