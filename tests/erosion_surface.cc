@@ -7,7 +7,8 @@
 //    vanishes, while it does not if the exposed faces are left unloaded
 //    (without the chip hold-down: the ring is sealed inside the rock, so
 //    with it the ring's faces carry no pressure, which tests/hold_down
-//    checks);
+//    checks; the ring is cracked inside the rock, so 'Sealed cracks stay'
+//    is off: tests/sealed_cracks checks that rule);
 //  - the exposed faces' nodes become contact candidates;
 //  - every dof that no surviving cell touches is frozen, and the Newton
 //    matrix has a non-zero diagonal in every owned row: the system stays
@@ -33,6 +34,7 @@ namespace
                                       R"(
 subsection Erosion
   set Chip hold-down = false
+  set Sealed cracks stay = false
 end
 )";
 

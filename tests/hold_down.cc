@@ -61,6 +61,7 @@ subsection Boundary conditions
 end
 subsection Erosion
   set Erodible region = everywhere
+  set Sealed cracks stay = false
 end
 subsection Solver
   set Linear solver = direct

@@ -85,7 +85,9 @@ main(int argc, char **argv)
                              "Fl_N",
                              "newton_iterations",
                              "linear_iterations",
-                             "active_set_size"})
+                             "active_set_size",
+                             "eroded_volume_m3",
+                             "distortion_cells"})
     log.check(std::string("forces.csv has column ") + column,
               header.find(column) != std::string::npos);
   log.check("forces.csv: header and one row per step (3 steps)",

@@ -56,6 +56,8 @@ namespace rockcut
       for (VectorType *vector :
            {&u, &v, &du, &zero, &force, &mass, &inverse_mass})
         layout.reinit(*vector);
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        cell_index[layout.cells()[c]->active_cell_index()] = c;
     }
 
     template <int dim>
@@ -273,6 +275,16 @@ namespace rockcut
       if (Utilities::MPI::max(internal.finish_releases(), model.comm) > 0)
         energy.removed_kinetic -= reassemble_mass();
       update_mass_scaling();
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::min_jacobian(
+      const typename Triangulation<dim>::active_cell_iterator &cell) const
+    {
+      const auto found = cell_index.find(cell->active_cell_index());
+      return found == cell_index.end() ? 1.0 :
+                                         internal.min_jacobian(found->second);
     }
 
     template <int dim>

@@ -189,7 +189,12 @@ namespace rockcut
           c.dynamics.update_mass();
           return;
         }
-      const solver::ErosionReport removed = c.erosion.erode();
+      const double                limit = parameters.erosion.jacobian_limit;
+      const solver::ErosionReport removed =
+        limit > 0 ? c.erosion.erode([&c, limit](const auto &cell) {
+          return c.dynamics.min_jacobian(cell) < limit;
+        }) :
+                    c.erosion.erode();
       if (removed.fragment_cells > 0 ||
           (removed.removed_anything() && !parameters.output.test_output))
         pcout << "    step " << c.dynamics.n_steps() << ": "
@@ -234,6 +239,7 @@ namespace rockcut
       r.max_penetration  = interval.max_penetration;
       const double width = dim == 2 ? parameters.sample.width : 1.0;
       r.eroded_volume    = c.erosion.eroded_volume() * width;
+      r.distortion_cells = c.erosion.distortion_cells();
       result.steps.push_back(r);
 
       ExplicitRecord x;

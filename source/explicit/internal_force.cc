@@ -73,6 +73,7 @@ namespace rockcut
       state.assign(n_cells, CellState::active);
       release_start.assign(n_cells, 0.0);
       last_factor.assign(n_cells, 1.0);
+      smallest_jacobian.assign(n_cells, 1.0);
       previous_factor.assign(n_cells, 1.0);
       for (unsigned int c = 0; c < n_cells; ++c)
         {
@@ -273,7 +274,7 @@ namespace rockcut
         scratch.f[a] = Tensor<1, dim>();
       // The kinematics of every point first: the mean dilatation needs the
       // cell's mean volumetric increment before any stress is updated.
-      double volume_mid = 0, dilatation_mid = 0;
+      double volume_mid = 0, dilatation_mid = 0, min_j = 1;
       for (unsigned int q = 0; q < n_q; ++q)
         {
           Tensor<2, dim> F = unit_symmetric_tensor<dim>(), H;
@@ -285,6 +286,7 @@ namespace rockcut
             }
           const Tensor<2, dim> F_mid = F - 0.5 * H;
           const double         J_mid = determinant(F_mid);
+          min_j                      = std::min(min_j, determinant(F));
           scratch.ok[q] = determinant(F) > 0 && (!moving || J_mid > 0);
           if (!scratch.ok[q])
             {
@@ -300,6 +302,8 @@ namespace rockcut
           volume_mid += scratch.dv_mid[q];
           dilatation_mid += trace(scratch.G[q]) * scratch.dv_mid[q];
         }
+      if (mode == CellMode::update)
+        smallest_jacobian[c] = min_j;
       const bool bbar = parameters.mean_dilatation && volume_mid > 0;
       if (bbar)
         dilatation_mid /= volume_mid;

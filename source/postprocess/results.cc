@@ -183,7 +183,7 @@ namespace rockcut
       out << "step,time,cutter_x_m,cut_distance_m,depth_m,Fc_N,Fn_N,Fl_N,"
              "Fc_relaxed_N,Fn_relaxed_N,newton_iterations,linear_iterations,"
              "active_set_size,stick_nodes,plastic_points,max_penetration_m,"
-             "eroded_volume_m3\n";
+             "eroded_volume_m3,distortion_cells\n";
       out.flush();
     }
 
@@ -197,7 +197,7 @@ namespace rockcut
           << ',' << r.newton_iterations << ',' << r.linear_iterations << ','
           << r.active_set_size << ',' << r.stick_nodes << ','
           << r.plastic_points << ',' << r.max_penetration << ','
-          << r.eroded_volume << '\n';
+          << r.eroded_volume << ',' << r.distortion_cells << '\n';
       out.flush();
     }
 

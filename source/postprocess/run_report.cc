@@ -251,6 +251,9 @@ namespace rockcut
       json.add("removed_volume_m3",
                result.steps.empty() ? 0.0 : result.steps.back().eroded_volume);
       json.add("window_removed_volume_m3", w.removed_volume);
+      json.add("distortion_removed_cells",
+               result.steps.empty() ? 0u :
+                                      result.steps.back().distortion_cells);
       json.add("unequilibrated_removals",
                count_unequilibrated_removals(result.steps));
       json.add("depth_of_cut_m", p.indentation_depth());

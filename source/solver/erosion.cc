@@ -181,6 +181,32 @@ namespace rockcut
     }
 
     template <int dim>
+    bool
+    Erosion<dim>::reached_by_mud(
+      const typename Triangulation<dim>::active_cell_iterator &cell) const
+    {
+      for (const unsigned int f : cell->face_indices())
+        {
+          if (cell->at_boundary(f))
+            {
+              if (model.mud_boundaries.count(cell->face(f)->boundary_id()))
+                return true;
+              continue;
+            }
+          if (cell->face(f)->has_children())
+            {
+              for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
+                if (model.is_vented(cell->neighbor_child_on_subface(f, sf)))
+                  return true;
+            }
+          else if (!cell->neighbor(f)->is_artificial() &&
+                   model.is_vented(cell->neighbor(f)))
+            return true;
+        }
+      return false;
+    }
+
+    template <int dim>
     void
     Erosion<dim>::freeze_orphans()
     {
@@ -209,7 +235,10 @@ namespace rockcut
 
     template <int dim>
     ErosionReport
-    Erosion<dim>::erode()
+    Erosion<dim>::erode(
+      const std::function<
+        bool(const typename Triangulation<dim>::active_cell_iterator &)>
+        &too_distorted)
     {
       ErosionReport report;
       if (!parameters.enabled)
@@ -219,7 +248,17 @@ namespace rockcut
       for (const auto &cell : model.triangulation->active_cell_iterators())
         if (cell->is_locally_owned() && !model.is_eroded(cell))
           {
-            const FailureMode mode = has_failed(cell);
+            FailureMode mode = has_failed(cell);
+            // A sealed crack carries compression; it opens to the mud only
+            // from the exposed surface inwards.
+            if (mode == FailureMode::crack && parameters.sealed_cracks_stay &&
+                !reached_by_mud(cell))
+              mode = FailureMode::none;
+            if (mode == FailureMode::none && too_distorted &&
+                (!parameters.groove_band_only ||
+                 groove_band.point_inside(cell->center())) &&
+                too_distorted(cell))
+              mode = FailureMode::distortion;
             if (mode == FailureMode::none)
               continue;
             model.eroded[cell->active_cell_index()] = 1;
@@ -243,6 +282,7 @@ namespace rockcut
       freeze_orphans();
       model.update_vented_cells();
       total_volume += report.failed_volume + report.fragment_volume;
+      total_distortion_cells += report.distortion_cells;
       return report;
     }
 

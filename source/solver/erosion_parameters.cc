@@ -42,6 +42,19 @@ namespace rockcut
                     "counted apart in forces.csv and summary.json. 0: not "
                     "used. Dimensionless.");
       declare_entry(prm,
+                    "Jacobian limit",
+                    "0.2",
+                    Patterns::Double(0, 1),
+                    "Explicit runs: a cell is removed when det F, the ratio "
+                    "of its current to its initial volume, falls below this "
+                    "value at one of its integration points. Rock compresses "
+                    "by a few per cent at most, so such a cell is folding "
+                    "(a crushed or cracked cell flattened by the cutter "
+                    "without reaching the distortion limit) and would turn "
+                    "inside out and stop the run. A mesh control like the "
+                    "distortion limit, counted with it. 0: not used. "
+                    "Dimensionless.");
+      declare_entry(prm,
                     "Erodible region",
                     "groove band",
                     Patterns::Selection("groove band|everywhere"),
@@ -59,6 +72,19 @@ namespace rockcut
                     "Whether pieces of surviving cells that are no longer "
                     "connected through faces to the supported base are "
                     "removed too (each removal is logged). No unit.");
+      declare_entry(prm,
+                    "Sealed cracks stay",
+                    "true",
+                    Patterns::Bool(),
+                    "If true an open crack removes its cell only where the "
+                    "mud reaches it: the cell has a face on a boundary that "
+                    "carries the confining pressure, or shares a face with "
+                    "a vented eroded cell (see 'Chip hold-down'). A crack "
+                    "sealed inside the rock stays as a damaged cell, which "
+                    "carries compression across the crack and no tension. "
+                    "The distortion limit and loose fragments are not "
+                    "affected. If false every open crack removes its cell. "
+                    "No unit.");
       declare_entry(prm,
                     "Maximum passes per step",
                     "4",
@@ -90,7 +116,9 @@ namespace rockcut
                              FailureCriterion::any_point :
                              FailureCriterion::all_points;
       distortion_limit   = prm.get_double("Distortion limit");
+      jacobian_limit     = prm.get_double("Jacobian limit");
       remove_fragments   = prm.get_bool("Remove fragments");
+      sealed_cracks_stay = prm.get_bool("Sealed cracks stay");
       groove_band_only   = prm.get("Erodible region") == "groove band";
       max_passes         = prm.get_integer("Maximum passes per step");
       release_ramp_steps = prm.get_integer("Release ramp steps");

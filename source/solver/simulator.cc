@@ -695,7 +695,8 @@ namespace rockcut
               record.linear_iterations = step_report.linear_iterations;
               record.eroded_volume     = c.erosion.eroded_volume() *
                                      (dim == 2 ? parameters.sample.width : 1.0);
-              c.last_update = c.solution;
+              record.distortion_cells = c.erosion.distortion_cells();
+              c.last_update           = c.solution;
               c.last_update -= saved_solution;
               last_increment = t - std::max(current, 0.0);
               current        = t;

@@ -14,6 +14,7 @@
 #include <rockcut/explicit/pressure_load.h>
 #include <rockcut/solver/simulator.h>
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -218,6 +219,14 @@ namespace rockcut
         return penalty.get();
       }
 
+      /**
+       * The smallest Jacobian det F over the points of the locally owned
+       * @p cell at the last stress update (capped at 1).
+       */
+      double
+      min_jacobian(
+        const typename Triangulation<dim>::active_cell_iterator &cell) const;
+
       /** Statistics of the last stress update (this rank). */
       const OperatorTotals &
       last_update() const
@@ -279,6 +288,8 @@ namespace rockcut
       double             interval_load        = 0;
       /** The eroded flags the mass and the surfaces were last built for. */
       std::vector<char> known_eroded;
+      /** The layout's index of each owned cell, by active cell index. */
+      std::map<unsigned int, unsigned int> cell_index;
 
       /**
        * Reassemble the mass; returns half the sum over the owned dofs of

@@ -130,6 +130,16 @@ namespace rockcut
       double
       elastic_energy(const unsigned int c, const VectorType &u) const;
 
+      /**
+       * The smallest Jacobian det F over the points of owned cell @p c at
+       * its last stress update, capped at 1 (1 before the first).
+       */
+      double
+      min_jacobian(const unsigned int c) const
+      {
+        return smallest_jacobian[c];
+      }
+
       /** The P-wave speed sqrt((K + 4G/3)/rho) without scaling, m/s. */
       double
       wave_speed() const
@@ -260,6 +270,7 @@ namespace rockcut
       std::vector<double>                 release_start;
       std::vector<double>                 last_factor;
       std::vector<double>                 previous_factor;
+      std::vector<double>                 smallest_jacobian;
       /** The power iterate of each cell, one vector per node. */
       std::vector<Tensor<1, dim>> eigenvector;
       std::vector<double>         eigenvalue;

@@ -66,6 +66,11 @@ namespace rockcut
        * the sample width).
        */
       double eroded_volume = 0;
+      /**
+       * Cells removed so far by the distortion or the Jacobian limit (mesh
+       * controls, not material failure).
+       */
+      unsigned int distortion_cells = 0;
     };
 
     /** One global refinement cycle of a run. */

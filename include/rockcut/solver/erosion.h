@@ -8,6 +8,7 @@
 #include <rockcut/solver/erosion_parameters.h>
 #include <rockcut/solver/fe_model.h>
 
+#include <functional>
 #include <vector>
 
 namespace rockcut
@@ -72,17 +73,31 @@ namespace rockcut
               const BoundingBox<dim>  &groove_band);
 
       /**
-       * Remove the cells that have failed by their committed history, then
-       * loose fragments, and refreeze the orphan dofs.
+       * Remove the cells that have failed by their committed history, and
+       * the cells for which @p too_distorted (if given) is true, as too
+       * distorted to compute, then loose fragments, and refreeze the
+       * orphan dofs.
        */
       ErosionReport
-      erode();
+      erode(const std::function<
+              bool(const typename Triangulation<dim>::active_cell_iterator &)>
+              &too_distorted = {});
 
       /** The total eroded volume so far (all ranks), m^3 (m^2 in 2D). */
       double
       eroded_volume() const
       {
         return total_volume;
+      }
+
+      /**
+       * The cells removed so far (all ranks) by the distortion or the
+       * Jacobian limit, the mesh controls.
+       */
+      unsigned int
+      distortion_cells() const
+      {
+        return total_distortion_cells;
       }
 
       /** Whether erosion is switched on. */
@@ -109,6 +124,15 @@ namespace rockcut
       double
       remove_fragments(unsigned int &n_cells);
 
+      /**
+       * Whether the mud reaches a surviving owned @p cell: a face on a
+       * boundary that carries the confining pressure, or a face shared with
+       * a vented eroded cell (owned or ghost).
+       */
+      bool
+      reached_by_mud(
+        const typename Triangulation<dim>::active_cell_iterator &cell) const;
+
       /** Freeze the dofs that no surviving cell touches. */
       void
       freeze_orphans();
@@ -118,7 +142,8 @@ namespace rockcut
       double             max_damage;
       types::boundary_id base_boundary;
       BoundingBox<dim>   groove_band;
-      double             total_volume = 0;
+      double             total_volume           = 0;
+      unsigned int       total_distortion_cells = 0;
     };
   } // namespace solver
 } // namespace rockcut

@@ -46,10 +46,22 @@ namespace rockcut
        * control, not a material failure; such removals are counted apart.
        */
       double distortion_limit = 0;
+      /**
+       * The Jacobian limit: a cell whose smallest integration-point det F
+       * falls below it is removed as too distorted (explicit runs; 0:
+       * unused). Counted with the distortion limit.
+       */
+      double jacobian_limit = 0.2;
       /** Whether only cells in the groove band may fail. */
       bool groove_band_only = true;
       /** Whether loose fragments are removed. */
       bool remove_fragments = true;
+      /**
+       * Whether an open crack fails its cell only where the mud reaches it
+       * (a face on a pressurised boundary or on a vented eroded cell); a
+       * sealed crack stays as a damaged cell that carries compression.
+       */
+      bool sealed_cracks_stay = true;
       /**
        * How often a load step is solved again at the same load after cells
        * were removed, before the load advances.
