@@ -189,12 +189,8 @@ namespace rockcut
           c.dynamics.update_mass();
           return;
         }
-      const double                limit = parameters.erosion.jacobian_limit;
-      const solver::ErosionReport removed =
-        limit > 0 ? c.erosion.erode([&c, limit](const auto &cell) {
-          return c.dynamics.min_jacobian(cell) < limit;
-        }) :
-                    c.erosion.erode();
+      const solver::ErosionReport removed = c.erosion.erode(
+        [&c](const auto &cell) { return c.dynamics.min_jacobian(cell); });
       if (removed.fragment_cells > 0 ||
           (removed.removed_anything() && !parameters.output.test_output))
         pcout << "    step " << c.dynamics.n_steps() << ": "

@@ -3,6 +3,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <rockcut/solver/erosion.h>
+#include <rockcut/solver/face_neighbors.h>
 
 #include <deque>
 
@@ -102,24 +103,11 @@ namespace rockcut
         const typename Triangulation<dim>::active_cell_iterator &cell,
         const Model                                             &model)
       {
-        std::vector<typename Triangulation<dim>::active_cell_iterator> result;
-        for (const unsigned int f : cell->face_indices())
-          {
-            if (cell->at_boundary(f))
-              continue;
-            if (cell->face(f)->has_children())
-              {
-                for (unsigned int sf = 0; sf < cell->face(f)->n_children();
-                     ++sf)
-                  result.push_back(cell->neighbor_child_on_subface(f, sf));
-              }
-            else
-              result.push_back(cell->neighbor(f));
-          }
         std::vector<typename Triangulation<dim>::active_cell_iterator> known;
-        for (const auto &neighbor : result)
+        for_each_face_neighbor(cell, [&](const auto &neighbor) {
           if (!neighbor->is_artificial() && !model.is_eroded(neighbor))
             known.push_back(neighbor);
+        });
         return known;
       }
     } // namespace
@@ -185,25 +173,14 @@ namespace rockcut
     Erosion<dim>::reached_by_mud(
       const typename Triangulation<dim>::active_cell_iterator &cell) const
     {
-      for (const unsigned int f : cell->face_indices())
-        {
-          if (cell->at_boundary(f))
-            {
-              if (model.mud_boundaries.count(cell->face(f)->boundary_id()))
-                return true;
-              continue;
-            }
-          if (cell->face(f)->has_children())
-            {
-              for (unsigned int sf = 0; sf < cell->face(f)->n_children(); ++sf)
-                if (model.is_vented(cell->neighbor_child_on_subface(f, sf)))
-                  return true;
-            }
-          else if (!cell->neighbor(f)->is_artificial() &&
-                   model.is_vented(cell->neighbor(f)))
-            return true;
-        }
-      return false;
+      if (touches_boundary(cell, model.mud_boundaries))
+        return true;
+      bool vented_neighbor = false;
+      for_each_face_neighbor(cell, [&](const auto &neighbor) {
+        vented_neighbor = vented_neighbor || (!neighbor->is_artificial() &&
+                                              model.is_vented(neighbor));
+      });
+      return vented_neighbor;
     }
 
     template <int dim>
@@ -237,8 +214,8 @@ namespace rockcut
     ErosionReport
     Erosion<dim>::erode(
       const std::function<
-        bool(const typename Triangulation<dim>::active_cell_iterator &)>
-        &too_distorted)
+        double(const typename Triangulation<dim>::active_cell_iterator &)>
+        &min_jacobian)
     {
       ErosionReport report;
       if (!parameters.enabled)
@@ -254,10 +231,11 @@ namespace rockcut
             if (mode == FailureMode::crack && parameters.sealed_cracks_stay &&
                 !reached_by_mud(cell))
               mode = FailureMode::none;
-            if (mode == FailureMode::none && too_distorted &&
+            if (mode == FailureMode::none && parameters.jacobian_limit > 0 &&
+                min_jacobian &&
                 (!parameters.groove_band_only ||
                  groove_band.point_inside(cell->center())) &&
-                too_distorted(cell))
+                min_jacobian(cell) < parameters.jacobian_limit)
               mode = FailureMode::distortion;
             if (mode == FailureMode::none)
               continue;

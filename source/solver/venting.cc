@@ -3,6 +3,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <rockcut/parameters/declare_entry.h>
+#include <rockcut/solver/face_neighbors.h>
 #include <rockcut/solver/venting.h>
 
 namespace rockcut
@@ -40,37 +41,6 @@ namespace rockcut
 
     namespace
     {
-      /**
-       * Call @p visit with every active cell that shares a face, or a part
-       * of a face next to a refined neighbour, with @p cell.
-       */
-      template <typename Iterator, typename Visitor>
-      void
-      for_each_face_neighbor(const Iterator &cell, const Visitor &visit)
-      {
-        for (const unsigned int f : cell->face_indices())
-          if (!cell->at_boundary(f))
-            {
-              const auto face = cell->face(f);
-              if (!face->has_children())
-                visit(cell->neighbor(f));
-              else
-                for (unsigned int sf = 0; sf < face->n_children(); ++sf)
-                  visit(cell->neighbor_child_on_subface(f, sf));
-            }
-      }
-
-      /** Whether @p cell has a face on one of the boundaries @p ids. */
-      template <typename Iterator>
-      bool
-      touches(const Iterator &cell, const std::set<types::boundary_id> &ids)
-      {
-        for (const unsigned int f : cell->face_indices())
-          if (cell->at_boundary(f) && ids.count(cell->face(f)->boundary_id()))
-            return true;
-        return false;
-      }
-
       /**
        * Spread the vented flags from every known vented cell to the locally
        * owned eroded cells it reaches through faces; returns how many cells
@@ -118,7 +88,7 @@ namespace rockcut
       vented.assign(triangulation.n_active_cells(), 0);
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned() && eroded[cell->active_cell_index()] &&
-            touches(cell, open_boundaries))
+            touches_boundary(cell, open_boundaries))
           vented[cell->active_cell_index()] = 1;
 
       // Venting only grows, so the ghost copies need only hear of the

@@ -73,15 +73,15 @@ namespace rockcut
               const BoundingBox<dim>  &groove_band);
 
       /**
-       * Remove the cells that have failed by their committed history, and
-       * the cells for which @p too_distorted (if given) is true, as too
-       * distorted to compute, then loose fragments, and refreeze the
-       * orphan dofs.
+       * Remove the cells that have failed by their committed history, and,
+       * if @p min_jacobian (a cell's smallest det F) is given, the cells
+       * below the Jacobian limit as too distorted to compute, then loose
+       * fragments, and refreeze the orphan dofs.
        */
       ErosionReport
       erode(const std::function<
-              bool(const typename Triangulation<dim>::active_cell_iterator &)>
-              &too_distorted = {});
+              double(const typename Triangulation<dim>::active_cell_iterator &)>
+              &min_jacobian = {});
 
       /** The total eroded volume so far (all ranks), m^3 (m^2 in 2D). */
       double
