@@ -6,9 +6,16 @@
 //  - a slow elastic-plastic indentation without erosion under 10 MPa
 //    confinement: the records' forces agree within 1e-9 of the largest
 //    force;
+//  - the same with local damping 0.8: its sign(v) switches where a
+//    velocity crosses zero, and a switch that round-off moves by a step
+//    changes a force by beta |F| for that step, so the runs part at about
+//    2e-3 of the largest force; they must agree within 1e-2 (a partition
+//    bug, such as a ghost force counted twice, is of order one);
 //  - a 1 mm eroding cut of prm/paper_fem_2d.prm (damage, erosion,
-//    friction, pressure, mass scaling; the softening off, whose crack
-//    cascades turn round-off into different cracks) at 2 m/s: the same
+//    friction, pressure, mass scaling; the softening and the local
+//    damping off: the crack cascades of the one and the sign(v) of the
+//    other turn round-off into different cracks, 15 % apart in force) at
+//    2 m/s: the same
 //    cells fail, each within one record of the other run (eroded volumes
 //    within 1e-9, relative, of the other run's volumes one record before
 //    and after: a failure threshold crossed within round-off may move by
@@ -38,14 +45,24 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   rockcut_tests::Log                       log;
+  const std::string confined = "subsection Boundary conditions\n"
+                               "  set Confining pressure = 10 MPa\n"
+                               "end\n";
+  rockcut_tests::compare_on_ranks(
+    log,
+    "indentation",
+    quiet(rockcut_tests::explicit_indentation("0.05 mm", confined)),
+    1e-9);
   rockcut_tests::compare_on_ranks(log,
-                                  "indentation",
+                                  "indentation with local damping",
                                   quiet(rockcut_tests::explicit_indentation(
                                     "0.05 mm",
-                                    "subsection Boundary conditions\n"
-                                    "  set Confining pressure = 10 MPa\n"
-                                    "end\n")),
-                                  1e-9);
+                                    confined + "subsection Solver\n"
+                                               "  subsection Explicit\n"
+                                               "    set Local damping = 0.8\n"
+                                               "  end\n"
+                                               "end\n")),
+                                  1e-2);
   rockcut_tests::compare_on_ranks(
     log,
     "eroding cut",
@@ -53,6 +70,11 @@ main(int argc, char **argv)
                                       "subsection Material\n"
                                       "  subsection Softening\n"
                                       "    set Enable softening = false\n"
+                                      "  end\n"
+                                      "end\n"
+                                      "subsection Solver\n"
+                                      "  subsection Explicit\n"
+                                      "    set Local damping = 0\n"
                                       "  end\n"
                                       "end\n")),
     1e-3,

@@ -64,7 +64,15 @@ namespace rockcut
     double
     ExplicitDynamics<dim>::contact_factor() const
     {
-      return penalty ? std::sqrt(1 - parameters.contact_stiffness / 4) : 1.0;
+      // A contact node adds kappa/dt^2 to omega^2, so omega dt < 2 needs
+      // omega_e dt < 2 sqrt(1 - kappa/4). Local damping adds up to
+      // beta |F| to a force that opposes the motion: the scheme then sees
+      // up to (1 + beta) times the stiffness, and omega dt < 2/sqrt(1 +
+      // beta) needs omega_e dt < 2 sqrt(1/(1 + beta) - kappa/4) (kappa < 2
+      // and beta < 1 keep it real).
+      const double limit = 1 / (1 + parameters.local_damping);
+      return std::sqrt(limit -
+                       (penalty ? parameters.contact_stiffness / 4 : 0));
     }
 
     template <int dim>
@@ -98,23 +106,47 @@ namespace rockcut
     }
 
     template <int dim>
-    void
-    ExplicitDynamics<dim>::update_velocity(const double dt_mean,
-                                           const double dt)
+    double
+    ExplicitDynamics<dim>::net_force(const unsigned int i,
+                                     const double       v_old,
+                                     const double       dt_mean) const
     {
-      const double alpha = parameters.mass_damping;
-      double       work  = 0;
+      const double f = force.local_element(i);
+      const double m = 1. / inverse_mass.local_element(i);
+      // sign(v), made linear where |v| is below the velocity change the
+      // force makes in one step, dt |f|/m: there the sign is not resolved,
+      // and a jump of beta |f| decided by a round-off velocity would
+      // amplify round-off by beta |f| dt/(m |v|) per step. Linear, the
+      // term is a damping of the rate beta/dt, stable and contracting.
+      const double resolution = dt_mean * std::abs(f) / m;
+      const double local      = v_old == 0 ? 0.0 :
+                                             std::abs(f) * v_old /
+                                          std::max(std::abs(v_old), resolution);
+      return f - parameters.local_damping * local -
+             parameters.mass_damping * m * v_old;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::update_velocity(const double dt_mean)
+    {
+      double work = 0;
       for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
         {
           const double m_inverse = inverse_mass.local_element(i);
           const double v_old     = v.local_element(i);
-          const double v_new =
-            m_inverse > 0 ?
-              v_old +
-                dt_mean * (force.local_element(i) * m_inverse - alpha * v_old) :
-              0.0;
-          if (alpha > 0 && m_inverse > 0)
-            work += 0.5 * alpha * (v_old + v_new) * v_new * dt / m_inverse;
+          if (!(m_inverse > 0))
+            {
+              v.local_element(i) = 0.0;
+              continue;
+            }
+          const double f     = net_force(i, v_old, dt_mean);
+          const double v_new = v_old + dt_mean * f * m_inverse;
+          // The damping force acts at the integer step: its work over the
+          // two half steps it joins is what the shadow kinetic energy of
+          // energies() telescopes with.
+          work +=
+            (force.local_element(i) - f) * 0.5 * (v_old + v_new) * dt_mean;
           v.local_element(i) = v_new;
         }
       energy.damping += work;
@@ -127,7 +159,7 @@ namespace rockcut
       const double dt      = next_step;
       const double dt_mean = steps == 0 ? 0.5 * dt : 0.5 * (last_step + dt);
       layout.zero_supported(force);
-      update_velocity(dt_mean, dt);
+      update_velocity(dt_mean);
       v.update_ghost_values();
       layout.interpolate_hanging(v);
       for (unsigned int i = 0; i < n_local(v); ++i)
@@ -182,15 +214,15 @@ namespace rockcut
         force += pressure_force;
       if (!penalty)
         return;
-      last_contact = penalty->apply(u,
-                                    increment,
-                                    *obstacle,
-                                    update ? motion_step : Tensor<1, dim>(),
-                                    mass,
-                                    last_step,
-                                    force,
-                                    separate_pressure ? &pressure_force :
-                                                        nullptr);
+      last_contact =
+        penalty->apply(u,
+                       increment,
+                       *obstacle,
+                       update ? motion_step : Tensor<1, dim>(),
+                       mass,
+                       last_step,
+                       force,
+                       separate_pressure ? &pressure_force : nullptr);
       energy.friction += last_contact.friction_work;
       if (update)
         {
@@ -369,7 +401,6 @@ namespace rockcut
       // the scheme conserves exactly for a linear system.
       EnergyBalance local   = energy;
       const double  dt_mean = 0.5 * (last_step + next_step);
-      const double  alpha   = parameters.mass_damping;
       local.kinetic         = 0;
       for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
         {
@@ -378,8 +409,7 @@ namespace rockcut
             continue;
           const double v_old = v.local_element(i);
           const double v_new =
-            v_old +
-            dt_mean * (force.local_element(i) * m_inverse - alpha * v_old);
+            v_old + dt_mean * net_force(i, v_old, dt_mean) * m_inverse;
           local.kinetic += 0.5 * v_old * v_new / m_inverse;
         }
       local.elastic = 0;

@@ -70,6 +70,17 @@ namespace rockcut
                       "number is 1/s).");
         declare_entry(
           prm,
+          "Local damping",
+          "0",
+          QuantityPattern(Quantity::dimensionless, 0, 1, false, true),
+          "Local non-viscous damping (Cundall 1987, the damping of FLAC and "
+          "PFC): every dof feels -beta |F| sign(v), F its net force and v its "
+          "velocity. It removes the energy of oscillations and stress waves "
+          "but exerts no drag on a steady motion, where F vanishes, so a "
+          "quasi-static process is not slowed. Its work is reported with the "
+          "damping energy. 0 switches it off. Dimensionless, below 1.");
+        declare_entry(
+          prm,
           "Contact stiffness factor",
           "1",
           QuantityPattern(Quantity::dimensionless, 0, 2, true),
@@ -142,7 +153,8 @@ namespace rockcut
         number("Linear bulk viscosity", Quantity::dimensionless);
       quadratic_viscosity =
         number("Quadratic bulk viscosity", Quantity::dimensionless);
-      mass_damping = number("Mass damping", Quantity::rate);
+      mass_damping  = number("Mass damping", Quantity::rate);
+      local_damping = number("Local damping", Quantity::dimensionless);
       contact_stiffness =
         number("Contact stiffness factor", Quantity::dimensionless);
       ramp_time        = number("Ramp time", Quantity::time);

@@ -197,7 +197,8 @@ namespace rockcut
       if (removed.fragment_cells > 0 ||
           (removed.removed_anything() && !parameters.output.test_output))
         pcout << "    step " << c.dynamics.n_steps() << ": "
-              << removed.failed_cells << " failed cells, "
+              << removed.failed_cells << " failed cells ("
+              << removed.distortion_cells << " by the mesh controls), "
               << removed.fragment_cells << " cells of loose fragments removed ("
               << removed.fragment_volume << (dim == 2 ? " m^2" : " m^3") << ")"
               << std::endl;

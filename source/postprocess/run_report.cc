@@ -151,11 +151,13 @@ namespace rockcut
       // iterates symmetric to rounding; the bound allows the Newton
       // tolerance (relative to the force scale), to which equilibrium holds.
       // The explicit engine has no tolerance: its round-off, amplified by
-      // the softening law's post-peak states and the erosion thresholds, is
-      // bounded at 1e-3 (as between partitions,
-      // tests/explicit_mpi_consistency).
+      // the softening law's post-peak states, the erosion thresholds and
+      // the sign switches of the local damping, is bounded at 1e-2 (it
+      // reaches 1.5e-3 in tests/paper_fem_3d, and 2e-3 between partitions
+      // in tests/explicit_mpi_consistency); a broken symmetry is of order
+      // one.
       const double symmetry_bound =
-        penalty ? 1e-3 : std::max(p.solver.relative_tolerance, 1e-6);
+        penalty ? 1e-2 : std::max(p.solver.relative_tolerance, 1e-6);
       if (symmetric)
         checks.push_back({"lateral force vanishes by symmetry (|Fl|/|F|)",
                           lateral,

@@ -65,7 +65,8 @@ namespace rockcut
      * The explicit integrator (Belytschko, Liu & Moran, box 6.1): with the
      * lumped mass M and the net force F^n = f_ext - f_int + f_contact at
      * u^n,
-     *   v^(n+1/2) = v^(n-1/2) + dt^n M^-1 (F^n - alpha M v^(n-1/2)),
+     *   v^(n+1/2) = v^(n-1/2) + dt^n M^-1 (F^n - beta |F^n| sgn v^(n-1/2)
+     *                                      - alpha M v^(n-1/2)),
      *   u^(n+1)   = u^n + dt^(n+1/2) v^(n+1/2),
      * with dt^n the mean of the two half steps, supported and massless
      * dofs held at rest, then the forces at u^(n+1): the stress update and
@@ -258,13 +259,27 @@ namespace rockcut
 
     private:
       /**
-       * The velocity update v += dt_mean M^-1 (F - alpha M v) before the
-       * half step @p dt, with the mass-damping work of the step.
+       * The net force of owned dof @p i (with mass) at the integer step,
+       * damping included: F - beta |F| sign(v) - alpha m v, with v =
+       * @p v_old the velocity of the half step before; sign(v) is linear
+       * where |v| is below the change dt_mean |F|/m of one step.
+       */
+      double
+      net_force(const unsigned int i,
+                const double       v_old,
+                const double       dt_mean) const;
+
+      /**
+       * The velocity update v += dt_mean M^-1 F_net, with the damping work
+       * of the step.
        */
       void
-      update_velocity(const double dt_mean, const double dt);
+      update_velocity(const double dt_mean);
 
-      /** The factor sqrt(1 - kappa/4) of penalty contact (1 without). */
+      /**
+       * The factor of the stable step for penalty contact and local
+       * damping, sqrt(1/(1 + beta) - kappa/4) (kappa = 0 without contact).
+       */
       double
       contact_factor() const;
 
@@ -285,17 +300,17 @@ namespace rockcut
       std::unique_ptr<PenaltyContact<dim>> penalty;
       geometry::Obstacle<dim>             *obstacle;
       const ObstacleMotion<dim>           *motion;
-      VectorType         u, v, du, zero, force, mass, inverse_mass;
+      VectorType u, v, du, zero, force, mass, inverse_mass;
       /** The confining pressure's nodal forces (total-normal friction). */
       VectorType         pressure_force;
       bool               total_normal_friction = false;
-      double             current_time = 0;
-      double             last_step    = 0;
-      double             next_step    = 0;
-      double             first_step   = 0;
-      double             stable_step  = 0;
-      double             fixed_step   = 0;
-      unsigned int       steps        = 0;
+      double             current_time          = 0;
+      double             last_step             = 0;
+      double             next_step             = 0;
+      double             first_step            = 0;
+      double             stable_step           = 0;
+      double             fixed_step            = 0;
+      unsigned int       steps                 = 0;
       Tensor<1, dim>     contact_force;
       OperatorTotals     last_totals;
       EnergyBalance      energy;

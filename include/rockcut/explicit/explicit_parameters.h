@@ -40,6 +40,12 @@ namespace rockcut
       /** Mass-proportional damping coefficient alpha in 1/s. */
       double mass_damping = 0;
       /**
+       * Coefficient beta of the local non-viscous damping (Cundall; FLAC,
+       * PFC): each dof feels -beta |F| sign(v), F its net force. It damps
+       * accelerations, not steady motion. Dimensionless, 0 to 1.
+       */
+      double local_damping = 0;
+      /**
        * Penalty stiffness of a contact node as a fraction kappa of
        * m/dt^2 (m its lumped mass, dt the time step).
        */
