@@ -62,7 +62,7 @@ namespace rockcut
 
     template <int dim>
     double
-    ExplicitDynamics<dim>::contact_factor() const
+    ExplicitDynamics<dim>::step_factor() const
     {
       // A contact node adds kappa/dt^2 to omega^2, so omega dt < 2 needs
       // omega_e dt < 2 sqrt(1 - kappa/4). Local damping adds up to
@@ -257,7 +257,7 @@ namespace rockcut
                    "'Contact stiffness factor', or raise the bulk viscosity";
           throw Instability(where.str());
         }
-      double dt = parameters.safety_factor * contact_factor() * stable_step;
+      double dt = parameters.safety_factor * step_factor() * stable_step;
       if (parameters.target_time_step > 0)
         dt = std::min(dt, parameters.target_time_step);
       if (fixed_step > 0)
@@ -296,7 +296,7 @@ namespace rockcut
     {
       if (parameters.target_time_step <= 0)
         return;
-      const double limit  = parameters.safety_factor * contact_factor();
+      const double limit  = parameters.safety_factor * step_factor();
       unsigned int raised = 0;
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         {

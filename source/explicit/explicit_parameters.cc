@@ -86,7 +86,8 @@ namespace rockcut
           QuantityPattern(Quantity::dimensionless, 0, 2, true),
           "Penalty stiffness of a contact node as the fraction kappa of m/dt^2 "
           "(m its lumped, mass-scaled mass, dt the time step); the time step "
-          "is reduced by sqrt(1 - kappa/4) to stay stable (doc/explicit.md). "
+          "is reduced by sqrt(1/(1 + beta) - kappa/4), beta the local damping, "
+          "to stay stable (doc/explicit.md). "
           "Dimensionless.");
         declare_entry(prm,
                       "Ramp time",

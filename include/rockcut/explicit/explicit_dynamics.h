@@ -74,7 +74,8 @@ namespace rockcut
      * the current exposed faces (PressureLoad) and the penalty contact
      * against the obstacle at its prescribed position (PenaltyContact).
      * The next step is the safety factor times the smallest cell limit
-     * (times sqrt(1 - kappa/4) with contact), or the target step of the
+     * (times sqrt(1/(1 + beta) - kappa/4) for contact and local damping;
+     * kappa = 0 without contact), or the target step of the
      * mass scaling if that is smaller. The velocity is exchanged between
      * ranks once per step; the displacement's ghosts follow from it.
      */
@@ -281,7 +282,7 @@ namespace rockcut
        * damping, sqrt(1/(1 + beta) - kappa/4) (kappa = 0 without contact).
        */
       double
-      contact_factor() const;
+      step_factor() const;
 
       /** Forces at the current state; with @p update the stresses too. */
       void
