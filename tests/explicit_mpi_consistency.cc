@@ -24,7 +24,10 @@
 //    and after: a failure threshold crossed within round-off may move by
 //    one record); the forces agree within 1e-3 of the largest force (a
 //    partition bug shows as a different eroded set or an O(1) force
-//    difference).
+//    difference), without the corner contact (Solver/Explicit/Corner
+//    contact);
+//  - the same cut with the corner contact, whose springs act on the
+//    exposed faces of ghost cells too: the same bounds.
 // The measured differences are printed on stderr.
 #include "explicit_test_model.h"
 #include "rockcut_mpi_comparison.h"
@@ -66,26 +69,36 @@ main(int argc, char **argv)
                                                "  end\n"
                                                "end\n")),
                                   1e-2);
+  const std::string cut_law    = "subsection Material\n"
+                                 "  subsection Softening\n"
+                                 "    set Enable softening = false\n"
+                                 "  end\n"
+                                 "  subsection Damage\n"
+                                 "    subsection Tension cut-off\n"
+                                 "      set Regularisation length = 0.15 mm\n"
+                                 "    end\n"
+                                 "  end\n"
+                                 "end\n";
+  const auto        cut_solver = [](const bool corners) {
+    return std::string("subsection Solver\n"
+                              "  subsection Explicit\n"
+                              "    set Local damping = 0\n"
+                              "    set Corner contact = ") +
+           (corners ? "true" : "false") +
+           "\n"
+                  "  end\n"
+                  "end\n";
+  };
   rockcut_tests::compare_on_ranks(
     log,
     "eroding cut",
-    quiet(
-      rockcut_tests::explicit_cut("2 m/s",
-                                  "subsection Material\n"
-                                  "  subsection Softening\n"
-                                  "    set Enable softening = false\n"
-                                  "  end\n"
-                                  "  subsection Damage\n"
-                                  "    subsection Tension cut-off\n"
-                                  "      set Regularisation length = 0.15 mm\n"
-                                  "    end\n"
-                                  "  end\n"
-                                  "end\n"
-                                  "subsection Solver\n"
-                                  "  subsection Explicit\n"
-                                  "    set Local damping = 0\n"
-                                  "  end\n"
-                                  "end\n")),
+    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(false))),
+    1e-3,
+    1);
+  rockcut_tests::compare_on_ranks(
+    log,
+    "eroding cut with corner contact",
+    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(true))),
     1e-3,
     1);
   return log.exit_code();

@@ -53,6 +53,15 @@ namespace rockcut
                                                 search_box,
                                                 parameters.contact_stiffness,
                                                 mu);
+      if (obstacle != nullptr && dim == 2 && model.fe.degree == 1 &&
+          !obstacle->reference_corners().empty())
+        corner =
+          std::make_unique<CornerContact<dim>>(model,
+                                               layout,
+                                               obstacle->reference_corners(),
+                                               contact_boundaries,
+                                               search_box,
+                                               parameters.contact_stiffness);
       for (VectorType *vector : {&u,
                                  &v,
                                  &du,
@@ -77,9 +86,12 @@ namespace rockcut
       // up to (1 + beta) times the stiffness, and omega dt < 2/sqrt(1 +
       // beta) needs omega_e dt < 2 sqrt(1/(1 + beta) - kappa/4) (kappa < 2
       // and beta < 1 keep it real).
+      // The corner springs add half a node spring where they act on
+      // nodes that are in contact themselves.
       const double limit = 1 / (1 + parameters.local_damping);
-      return std::sqrt(limit -
-                       (penalty ? parameters.contact_stiffness / 4 : 0));
+      const double share = corner && parameters.corner_contact ? 1.5 : 1.0;
+      return std::sqrt(
+        limit - (penalty ? share * parameters.contact_stiffness / 4 : 0));
     }
 
     template <int dim>
@@ -90,6 +102,7 @@ namespace rockcut
         obstacle->set_translation(motion->translation(0));
       update_mass_scaling();
       lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
+      mass.update_ghost_values();
       layout.zero_supported(v);
       v.update_ghost_values();
       layout.interpolate_hanging(v);
@@ -228,6 +241,14 @@ namespace rockcut
       else
         energy.pressure_work +=
           pressure_load.apply(u, increment, factor, force);
+      if (corner)
+        last_corner =
+          corner->apply(u,
+                        obstacle->translation(),
+                        mass,
+                        last_step,
+                        !parameters.corner_contact || !(last_step > 0),
+                        force);
       force.compress(VectorOperation::add);
       if (separate_pressure)
         force += pressure_force;
@@ -243,8 +264,13 @@ namespace rockcut
                        force,
                        separate_pressure ? &pressure_force : nullptr);
       energy.friction += last_contact.friction_work;
+      last_contact.force += last_corner.force;
+      last_contact.n_contact += last_corner.n_active;
       if (update)
         {
+          interval_corner_depth =
+            std::max(interval_corner_depth, last_corner.max_depth);
+          interval_buried += last_corner.n_buried > 0 ? 1 : 0;
           energy.cutter_work +=
             0.5 * (contact_force + last_contact.force) * motion_step;
           interval_force += last_contact.force;
@@ -302,6 +328,7 @@ namespace rockcut
     {
       const VectorType old_mass = mass;
       lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
+      mass.update_ghost_values();
       double change = 0;
       for (unsigned int i = 0; i < mass.locally_owned_size(); ++i)
         change += 0.5 * (mass.local_element(i) - old_mass.local_element(i)) *
@@ -375,12 +402,16 @@ namespace rockcut
       pressure_load.rebuild();
       // The penalty springs of nodes the removal takes out of contact (or
       // whose stiffness falls with their mass) go with the removed cells.
-      const double springs = penalty ? penalty->spring_energy() : 0.0;
+      const double springs =
+        (penalty ? penalty->spring_energy() : 0.0) + last_corner.spring_energy;
       if (penalty)
         penalty->rebuild();
+      if (corner)
+        corner->rebuild();
       evaluate_forces(false, Tensor<1, dim>());
       if (penalty)
-        energy.removed_springs += springs - penalty->spring_energy();
+        energy.removed_springs +=
+          springs - penalty->spring_energy() - last_corner.spring_energy;
     }
 
     template <int dim>
@@ -403,6 +434,10 @@ namespace rockcut
       summary.stick_nodes   = Utilities::MPI::sum(last_contact.n_stick, comm);
       summary.max_penetration = Utilities::MPI::max(interval_penetration, comm);
       summary.mean_load_parameter = interval_load / std::max(summary.steps, 1u);
+      summary.corner_depth = Utilities::MPI::max(interval_corner_depth, comm);
+      summary.buried_corner_steps = Utilities::MPI::max(interval_buried, comm);
+      interval_corner_depth       = 0;
+      interval_buried             = 0;
       interval_force              = Tensor<1, dim>();
       interval_contact.clear();
       interval_penetration = 0;
@@ -435,7 +470,8 @@ namespace rockcut
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         if (!model.is_eroded(layout.cells()[c]))
           local.elastic += internal.elastic_energy(c, u);
-      local.contact_springs = penalty ? penalty->spring_energy() : 0.0;
+      local.contact_springs =
+        (penalty ? penalty->spring_energy() : 0.0) + last_corner.spring_energy;
       return local.sum(model.comm);
     }
 

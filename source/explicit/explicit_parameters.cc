@@ -115,6 +115,19 @@ namespace rockcut
           "is reduced by sqrt(1/(1 + beta) - kappa/4), beta the local damping, "
           "to stay stable (doc/explicit.md). "
           "Dimensionless.");
+        declare_entry(
+          prm,
+          "Corner contact",
+          "true",
+          Patterns::Bool(),
+          "Let the obstacle's corners (the apexes of the cutter's rounded "
+          "edges) press on the rock faces they enter, as a second contact "
+          "pass of corner-to-face penalty springs of half the node "
+          "stiffness; node-to-surface contact alone lets a corner through a "
+          "face between two nodes. 2D runs with polynomial degree 1 only; "
+          "with it the time step is reduced by sqrt(1/(1 + beta) - "
+          "1.5 kappa/4). false: the corners' depth in the rock is still "
+          "measured and reported. No unit.");
         declare_entry(prm,
                       "Ramp time",
                       "0.5 ms",
@@ -187,6 +200,7 @@ namespace rockcut
         prm.get("Local damping velocity") == std::string("fluctuation");
       contact_stiffness =
         number("Contact stiffness factor", Quantity::dimensionless);
+      corner_contact   = prm.get_bool("Corner contact");
       ramp_time        = number("Ramp time", Quantity::time);
       release_time     = number("Release time", Quantity::time);
       output_interval  = prm.get_integer("Output interval");

@@ -134,8 +134,14 @@ namespace rockcut
       const WindowFigures  window        = window_figures(result, records);
       const EnergyBalance &e             = records.back().energy;
       double               smallest_step = std::numeric_limits<double>::max();
+      double               corner_depth  = 0;
+      unsigned int         buried        = 0;
       for (const ExplicitRecord &r : records)
-        smallest_step = std::min(smallest_step, r.time_step);
+        {
+          smallest_step = std::min(smallest_step, r.time_step);
+          corner_depth  = std::max(corner_depth, r.corner_depth);
+          buried += r.buried_corner_steps;
+        }
       result.metrics = {
         {"energy_balance_error", e.error()},
         {"energy_balance_error_window_max", window.balance_error},
@@ -161,7 +167,9 @@ namespace rockcut
         {"mass_scaling_target_s", p.explicit_solver.target_time_step},
         {"added_mass_percent", mass.added_percent()},
         {"mass_scaled_cells", double(mass.scaled_cells)},
-        {"mass_scaling_largest_factor", mass.largest_factor}};
+        {"mass_scaling_largest_factor", mass.largest_factor},
+        {"corner_depth_max_m", corner_depth},
+        {"buried_corner_steps", double(buried)}};
       result.checks.push_back(
         {"quasi-static: kinetic / internal energy over the steady window",
          window.kinetic_ratio,

@@ -244,12 +244,14 @@ namespace rockcut
       result.steps.push_back(r);
 
       ExplicitRecord x;
-      x.time           = t;
-      x.steps          = c.dynamics.n_steps();
-      x.energy         = c.dynamics.energies().scaled(width);
-      x.interval_steps = interval.steps;
-      x.contact_steps  = interval.contact_steps;
-      x.time_step      = c.dynamics.time_step();
+      x.time                = t;
+      x.steps               = c.dynamics.n_steps();
+      x.energy              = c.dynamics.energies().scaled(width);
+      x.interval_steps      = interval.steps;
+      x.contact_steps       = interval.contact_steps;
+      x.time_step           = c.dynamics.time_step();
+      x.corner_depth        = interval.corner_depth;
+      x.buried_corner_steps = interval.buried_corner_steps;
       records.push_back(x);
       if (forces_file)
         forces_file->write(r);

@@ -196,6 +196,23 @@ namespace rockcut
         }
     }
 
+    std::vector<Point<2>>
+    ConvexPolygon::corner_apexes() const
+    {
+      std::vector<Point<2>> apexes;
+      const unsigned int    n = corners.size();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const auto normal = [&](const unsigned int j) {
+            const Tensor<1, 2> edge = corners[(j + 1) % n] - corners[j];
+            return Tensor<1, 2>({edge[1], -edge[0]}) / edge.norm();
+          };
+          const Tensor<1, 2> bisector = normal((i + n - 1) % n) + normal(i);
+          apexes.push_back(corners[i] + radius * bisector / bisector.norm());
+        }
+      return apexes;
+    }
+
     SurfaceProjection<2>
     ConvexPolygon::project(const Point<2> &x) const
     {
@@ -423,6 +440,28 @@ namespace rockcut
             result = std::max(result, rho * std::sqrt(1 - sin_phi * sin_phi));
         }
       return result;
+    }
+
+    template <int dim>
+    std::vector<Point<dim>>
+    PDCCutter<dim>::reference_corners() const
+    {
+      std::vector<Point<dim>> points;
+      if (dim != 2)
+        return points;
+      std::vector<Point<2>> apexes = meridian.corner_apexes();
+      if (build_up_wedge)
+        for (const Point<2> &p : build_up_wedge->corner_apexes())
+          apexes.push_back(p);
+      for (const Point<2> &as : apexes)
+        {
+          const Point<dim> x = profile_to_world(as);
+          // Keep the corners on the surface of the union (a wedge corner
+          // inside the cutter is not a corner of the body).
+          if (project_reference(x).signed_distance > -1e-9)
+            points.push_back(x);
+        }
+      return points;
     }
 
     template class PDCCutter<2>;

@@ -165,6 +165,20 @@ namespace rockcut
             "the explicit engine's penalty contact acts along the obstacle's "
             "normal: set 'normal' or 'Solver/Time integration = "
             "quasi-static'");
+    const explicit_dynamics::ExplicitParameters &e = explicit_solver;
+    // The corner springs act with a PDC cutter on 2D Q1 meshes and take
+    // half a node spring more of the stable step's budget.
+    const bool corners =
+      solver.time_integration == solver::TimeIntegration::explicit_dynamics &&
+      is_cutter && dimension == 2 && discretization.polynomial_degree == 1 &&
+      e.corner_contact;
+    require(1 / (1 + e.local_damping) -
+                (corners ? 1.5 : 1.0) * e.contact_stiffness / 4 >
+              0.01,
+            "Solver/Explicit/Contact stiffness factor",
+            "the stable step needs 1/(1 + 'Local damping') - f kappa/4 > "
+            "0.01, f = 1.5 with the cutter's 'Corner contact' (2D, degree "
+            "1), else 1; lower the factor");
     if (simulation_type == SimulationType::calibration)
       {
         // Fail at parse time (and in --validate) on what the fit would

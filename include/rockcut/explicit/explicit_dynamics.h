@@ -4,6 +4,7 @@
 #ifndef rockcut_explicit_explicit_dynamics_h
 #define rockcut_explicit_explicit_dynamics_h
 
+#include <rockcut/explicit/corner_contact.h>
 #include <rockcut/explicit/dof_layout.h>
 #include <rockcut/explicit/energy_balance.h>
 #include <rockcut/explicit/explicit_parameters.h>
@@ -55,6 +56,13 @@ namespace rockcut
       /** Largest penetration in the interval, m. */
       double max_penetration = 0;
       /**
+       * Deepest obstacle corner inside the rock in the interval, below the
+       * face it presses on, m (measured also with 'Corner contact' off).
+       */
+      double corner_depth = 0;
+      /** Steps of the interval with a corner inside a cell unseen. */
+      unsigned int buried_corner_steps = 0;
+      /**
        * The mean load parameter of the obstacle over the interval (where
        * the mean force acts; 0 without a motion).
        */
@@ -73,9 +81,11 @@ namespace rockcut
      * internal forces (InternalForceOperator), the confining pressure on
      * the current exposed faces (PressureLoad) and the penalty contact
      * against the obstacle at its prescribed position (PenaltyContact).
-     * The next step is the safety factor times the smallest cell limit
-     * (times sqrt(1/(1 + beta) - kappa/4) for contact and local damping;
-     * kappa = 0 without contact), or the target step of the
+     * The obstacle's corners press on the faces they enter
+     * (CornerContact). The next step is the safety factor times the
+     * smallest cell limit (times sqrt(1/(1 + beta) - kappa/4) for contact
+     * and local damping; kappa = 0 without contact, 1.5 times the node
+     * contact's with the corner springs), or the target step of the
      * mass scaling if that is smaller. The velocity is exchanged between
      * ranks once per step; the displacement's ghosts follow from it.
      */
@@ -280,7 +290,8 @@ namespace rockcut
 
       /**
        * The factor of the stable step for penalty contact and local
-       * damping, sqrt(1/(1 + beta) - kappa/4) (kappa = 0 without contact).
+       * damping, sqrt(1/(1 + beta) - kappa/4) (kappa = 0 without contact;
+       * 1.5 kappa with the corner contact's springs).
        */
       double
       step_factor() const;
@@ -300,8 +311,13 @@ namespace rockcut
       InternalForceOperator<dim>           internal;
       PressureLoad<dim>                    pressure_load;
       std::unique_ptr<PenaltyContact<dim>> penalty;
-      geometry::Obstacle<dim>             *obstacle;
-      const ObstacleMotion<dim>           *motion;
+      /** The obstacle's corners against the faces (2D Q1 only). */
+      std::unique_ptr<CornerContact<dim>> corner;
+      CornerTotals<dim>                   last_corner;
+      double                              interval_corner_depth = 0;
+      unsigned int                        interval_buried       = 0;
+      geometry::Obstacle<dim>            *obstacle;
+      const ObstacleMotion<dim>          *motion;
       VectorType u, v, du, zero, force, mass, inverse_mass;
       /** The running mean of v over 'Local damping time' (owned dofs). */
       VectorType mean_velocity;

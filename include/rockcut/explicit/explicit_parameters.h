@@ -63,6 +63,11 @@ namespace rockcut
        */
       double contact_stiffness = 1;
       /**
+       * Whether the obstacle's corners press on the rock faces they enter
+       * (CornerContact; 2D Q1 runs against a cutter with corners).
+       */
+      bool corner_contact = true;
+      /**
        * Duration over which an eroded cell's force is released, s (0: at
        * once); its mass goes when the release ends.
        */

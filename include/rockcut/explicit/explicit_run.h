@@ -60,6 +60,10 @@ namespace rockcut
       unsigned int interval_steps = 0, contact_steps = 0;
       /** The time step at the record, s. */
       double time_step = 0;
+      /** The deepest obstacle corner in the rock over the interval, m. */
+      double corner_depth = 0;
+      /** Steps of the interval with a corner inside a cell unseen. */
+      unsigned int buried_corner_steps = 0;
     };
 
     /**

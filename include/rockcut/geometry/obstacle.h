@@ -8,6 +8,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <string>
+#include <vector>
 
 namespace rockcut
 {
@@ -51,6 +52,28 @@ namespace rockcut
       /** A short name for output. */
       virtual std::string
       name() const = 0;
+
+      /**
+       * Points on the body's convex corners, reference placement: where a
+       * corner can pierce a rock face between two nodes, which
+       * node-to-surface contact does not see. Empty (the default) for
+       * bodies without corners, or whose corners are not sampled.
+       */
+      virtual std::vector<Point<dim>>
+      reference_corners() const
+      {
+        return {};
+      }
+
+      /** reference_corners() in the current placement. */
+      std::vector<Point<dim>>
+      corners() const
+      {
+        std::vector<Point<dim>> points = reference_corners();
+        for (Point<dim> &p : points)
+          p += current_translation_;
+        return points;
+      }
 
       /** Set the current translation of the body. */
       void

@@ -91,6 +91,14 @@ namespace rockcut
         return corners;
       }
 
+      /**
+       * The outermost point of each rounded corner: the inset vertex moved
+       * by the radius along the bisector of its two edges' outward normals
+       * (the vertex itself for sharp corners).
+       */
+      std::vector<Point<2>>
+      corner_apexes() const;
+
       /** The corner radius. */
       double
       corner_radius() const
@@ -139,6 +147,14 @@ namespace rockcut
       {
         return "PDC cutter";
       }
+
+      /**
+       * In 2D the apexes of the profile's rounded corners (and of the
+       * build-up wedge's, where they lie on the union's surface). In 3D
+       * the edges are circles and none are returned.
+       */
+      std::vector<Point<dim>>
+      reference_corners() const override;
 
       /** Unit vector of the cut direction (horizontal). */
       const Tensor<1, dim> &

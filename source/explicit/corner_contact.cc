@@ -1,0 +1,249 @@
+#include <rockcut/explicit/corner_contact.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    namespace
+    {
+      /** Twice the signed area of the triangle (a, b, c). */
+      template <int dim>
+      double
+      twice_area(const Point<dim> &a, const Point<dim> &b, const Point<dim> &c)
+      {
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      }
+
+      /** Whether @p p lies in the triangle (a, b, c), either orientation. */
+      template <int dim>
+      bool
+      in_triangle(const Point<dim> &p,
+                  const Point<dim> &a,
+                  const Point<dim> &b,
+                  const Point<dim> &c)
+      {
+        const double d1 = twice_area(a, b, p), d2 = twice_area(b, c, p),
+                     d3 = twice_area(c, a, p);
+        return (d1 >= 0 && d2 >= 0 && d3 >= 0) ||
+               (d1 <= 0 && d2 <= 0 && d3 <= 0);
+      }
+
+      /**
+       * Whether @p p lies in the quadrilateral of deal.II's vertices
+       * @p x (boundary loop 0, 1, 3, 2), also when it is not convex: of the
+       * two splits into triangles the one along the inner diagonal covers
+       * the smaller area.
+       */
+      template <int dim>
+      bool
+      in_quadrilateral(const Point<dim> &p, const std::array<Point<dim>, 4> &x)
+      {
+        const double split_03 = std::abs(twice_area(x[0], x[1], x[3])) +
+                                std::abs(twice_area(x[0], x[3], x[2]));
+        const double split_12 = std::abs(twice_area(x[0], x[1], x[2])) +
+                                std::abs(twice_area(x[1], x[3], x[2]));
+        if (split_03 <= split_12)
+          return in_triangle(p, x[0], x[1], x[3]) ||
+                 in_triangle(p, x[0], x[3], x[2]);
+        return in_triangle(p, x[0], x[1], x[2]) ||
+               in_triangle(p, x[1], x[3], x[2]);
+      }
+    } // namespace
+
+    template <int dim>
+    CornerContact<dim>::CornerContact(
+      const solver::FEModel<dim>         &model,
+      const DofLayout<dim>               &layout,
+      const std::vector<Point<dim>>      &reference_corners,
+      const std::set<types::boundary_id> &boundaries,
+      const BoundingBox<dim>             &search_box,
+      const double                        kappa)
+      : model(model)
+      , layout(layout)
+      , reference(reference_corners)
+      , surface(boundaries)
+      , search_box(search_box)
+      , kappa(kappa)
+    {
+      AssertThrow(dim == 2 && model.fe.degree == 1,
+                  ExcMessage("corner contact needs 2D Q1 cells"));
+      surface.set_eroded_flags(&model.eroded);
+      rebuild();
+    }
+
+    template <int dim>
+    std::array<std::array<unsigned int, dim>, 4>
+    CornerContact<dim>::vertex_dofs(
+      const typename DoFHandler<dim>::active_cell_iterator &cell) const
+    {
+      std::array<std::array<unsigned int, dim>, 4> dofs;
+      const std::vector<unsigned int> local = layout.local_indices(cell);
+      for (unsigned int i = 0; i < local.size(); ++i)
+        dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
+      return dofs;
+    }
+
+    template <int dim>
+    void
+    CornerContact<dim>::rebuild()
+    {
+      cells.clear();
+      faces.clear();
+      for (const auto &cell : model.dof_handler.active_cell_iterators())
+        {
+          if (cell->is_artificial() || surface.is_eroded(cell))
+            continue;
+          BoundingBox<dim> box = search_box;
+          box.extend(2 * cell->diameter());
+          if (!box.point_inside(cell->center()))
+            continue;
+          const auto dofs = vertex_dofs(cell);
+          if (cell->is_locally_owned())
+            {
+              Cell entry;
+              entry.dofs     = dofs;
+              entry.diameter = cell->diameter();
+              for (unsigned int v = 0; v < 4; ++v)
+                entry.vertices[v] = cell->vertex(v);
+              cells.push_back(entry);
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (!surface.exposed_parts(cell, f).empty())
+              {
+                Face face;
+                for (unsigned int i = 0; i < 2; ++i)
+                  {
+                    const unsigned int v =
+                      GeometryInfo<dim>::face_to_cell_vertices(f, i);
+                    face.dofs[i]     = dofs[v];
+                    face.vertices[i] = cell->vertex(v);
+                  }
+                faces.push_back(face);
+              }
+        }
+    }
+
+    template <int dim>
+    Point<dim>
+    CornerContact<dim>::current(const Point<dim>                    &x,
+                                const std::array<unsigned int, dim> &dofs,
+                                const VectorType                    &u) const
+    {
+      Point<dim> y = x;
+      for (unsigned int d = 0; d < dim; ++d)
+        y[d] += u.local_element(dofs[d]);
+      return y;
+    }
+
+    template <int dim>
+    typename CornerContact<dim>::SurfacePoint
+    CornerContact<dim>::nearest_face(const Point<dim> &p,
+                                     const VectorType &u) const
+    {
+      SurfacePoint best;
+      best.distance = std::numeric_limits<double>::max();
+      for (unsigned int k = 0; k < faces.size(); ++k)
+        {
+          const Point<dim> a =
+            current(faces[k].vertices[0], faces[k].dofs[0], u);
+          const Point<dim> b =
+            current(faces[k].vertices[1], faces[k].dofs[1], u);
+          const Tensor<1, dim> edge   = b - a;
+          const double         length = edge.norm_square();
+          const double         s =
+            length > 0 ? std::min(1.0, std::max(0.0, (p - a) * edge / length)) :
+                                 0.0;
+          const Point<dim> q        = a + s * edge;
+          const double     distance = p.distance(q);
+          if (distance < best.distance)
+            {
+              best.face     = k;
+              best.distance = distance;
+              best.position = s;
+              best.point    = q;
+            }
+        }
+      return best;
+    }
+
+    template <int dim>
+    void
+    CornerContact<dim>::push_face(const Point<dim>   &p,
+                                  const SurfacePoint &hit,
+                                  const VectorType   &mass,
+                                  const double        dt,
+                                  CornerTotals<dim>  &totals,
+                                  VectorType         &force) const
+    {
+      const Face  &face = faces[hit.face];
+      const double m_a  = mass.local_element(face.dofs[0][0]);
+      const double m_b  = mass.local_element(face.dofs[1][0]);
+      if (!(m_a > 0) || !(m_b > 0))
+        return;
+      // The same stiffness wherever the corner is on the face, so that
+      // sliding along it stores and releases no energy.
+      const double         k = 0.5 * kappa * std::min(m_a, m_b) / (dt * dt);
+      const double         s = hit.position;
+      const Tensor<1, dim> f = k * (p - hit.point);
+      std::array<double, 2 * dim>       values;
+      std::array<unsigned int, 2 * dim> dofs;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          values[d]       = (1 - s) * f[d];
+          values[dim + d] = s * f[d];
+          dofs[d]         = face.dofs[0][d];
+          dofs[dim + d]   = face.dofs[1][d];
+        }
+      layout.distribute(values.data(), dofs.data(), 2 * dim, force);
+      totals.force += f;
+      totals.spring_energy += 0.5 * k * hit.distance * hit.distance;
+      ++totals.n_active;
+    }
+
+    template <int dim>
+    CornerTotals<dim>
+    CornerContact<dim>::apply(const VectorType     &u,
+                              const Tensor<1, dim> &translation,
+                              const VectorType     &mass,
+                              const double          dt,
+                              const bool            measure_only,
+                              VectorType           &force) const
+    {
+      CornerTotals<dim> totals;
+      BoundingBox<dim>  near = search_box;
+      near.extend(1e-3 * search_box.side_length(0));
+      for (const Point<dim> &corner : reference)
+        {
+          const Point<dim> p = corner + translation;
+          if (!near.point_inside(p))
+            continue;
+          for (const Cell &cell : cells)
+            {
+              std::array<Point<dim>, 4> x;
+              for (unsigned int v = 0; v < 4; ++v)
+                x[v] = current(cell.vertices[v], cell.dofs[v], u);
+              if (!in_quadrilateral(p, x))
+                continue;
+              const SurfacePoint hit = nearest_face(p, u);
+              if (hit.face < 0 || hit.distance > cell.diameter)
+                ++totals.n_buried;
+              else
+                {
+                  totals.max_depth = std::max(totals.max_depth, hit.distance);
+                  if (!measure_only)
+                    push_face(p, hit, mass, dt, totals, force);
+                }
+              break;
+            }
+        }
+      return totals;
+    }
+
+    template class CornerContact<2>;
+    template class CornerContact<3>;
+  } // namespace explicit_dynamics
+} // namespace rockcut
