@@ -118,16 +118,18 @@ namespace rockcut
         declare_entry(
           prm,
           "Corner contact",
-          "true",
+          "false",
           Patterns::Bool(),
           "Let the obstacle's corners (the apexes of the cutter's rounded "
-          "edges) press on the rock faces they enter, as a second contact "
-          "pass of corner-to-face penalty springs of half the node "
-          "stiffness; node-to-surface contact alone lets a corner through a "
-          "face between two nodes. 2D runs with polynomial degree 1 only; "
-          "with it the time step is reduced by sqrt(1/(1 + beta) - "
-          "1.5 kappa/4). false: the corners' depth in the rock is still "
-          "measured and reported. No unit.");
+          "edges) press on the rock's nearest exposed face, as a second "
+          "contact pass of penalty springs of half the node stiffness; "
+          "node-to-surface contact alone lets a corner through a face "
+          "between two nodes. 2D runs with polynomial degree 1 only; with it "
+          "the time step is reduced by sqrt(1/(1 + beta) - 1.5 kappa/4). "
+          "Experimental: its springs can still start deep and change "
+          "stiffness between faces, which fails the energy balance of some "
+          "cuts (doc/explicit.md). false: the corners' depth in the rock is "
+          "still measured and reported. No unit.");
         declare_entry(prm,
                       "Ramp time",
                       "0.5 ms",

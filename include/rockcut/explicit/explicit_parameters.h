@@ -66,7 +66,7 @@ namespace rockcut
        * Whether the obstacle's corners press on the rock faces they enter
        * (CornerContact; 2D Q1 runs against a cutter with corners).
        */
-      bool corner_contact = true;
+      bool corner_contact = false;
       /**
        * Duration over which an eroded cell's force is released, s (0: at
        * once); its mass goes when the release ends.
