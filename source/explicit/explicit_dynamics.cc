@@ -53,12 +53,14 @@ namespace rockcut
                                                 search_box,
                                                 parameters.contact_stiffness,
                                                 mu);
-      if (obstacle != nullptr && dim == 2 && model.fe.degree == 1 &&
-          !obstacle->reference_corners().empty())
+      const std::vector<Point<dim>> corners = obstacle != nullptr ?
+                                                obstacle->reference_corners() :
+                                                std::vector<Point<dim>>();
+      if (dim == 2 && model.fe.degree == 1 && !corners.empty())
         corner =
           std::make_unique<CornerContact<dim>>(model,
                                                layout,
-                                               obstacle->reference_corners(),
+                                               corners,
                                                contact_boundaries,
                                                search_box,
                                                parameters.contact_stiffness);
@@ -88,10 +90,10 @@ namespace rockcut
       // and beta < 1 keep it real).
       // The corner springs add half a node spring where they act on
       // nodes that are in contact themselves.
-      const double limit = 1 / (1 + parameters.local_damping);
-      const double share = corner && parameters.corner_contact ? 1.5 : 1.0;
-      return std::sqrt(
-        limit - (penalty ? share * parameters.contact_stiffness / 4 : 0));
+      const double springs = !penalty                            ? 0.0 :
+                             corner && parameters.corner_contact ? 1.5 :
+                                                                   1.0;
+      return std::sqrt(parameters.step_factor_squared(springs));
     }
 
     template <int dim>
@@ -102,7 +104,6 @@ namespace rockcut
         obstacle->set_translation(motion->translation(0));
       update_mass_scaling();
       lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
-      mass.update_ghost_values();
       layout.zero_supported(v);
       v.update_ghost_values();
       layout.interpolate_hanging(v);
@@ -328,7 +329,6 @@ namespace rockcut
     {
       const VectorType old_mass = mass;
       lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
-      mass.update_ghost_values();
       double change = 0;
       for (unsigned int i = 0; i < mass.locally_owned_size(); ++i)
         change += 0.5 * (mass.local_element(i) - old_mass.local_element(i)) *

@@ -56,6 +56,7 @@ namespace rockcut
                             mass);
         }
       mass.compress(VectorOperation::add);
+      mass.update_ghost_values();
       inverse = 0;
       for (unsigned int i = 0; i < mass.locally_owned_size(); ++i)
         inverse.local_element(i) =

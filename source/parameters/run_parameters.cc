@@ -172,9 +172,7 @@ namespace rockcut
       solver.time_integration == solver::TimeIntegration::explicit_dynamics &&
       is_cutter && dimension == 2 && discretization.polynomial_degree == 1 &&
       e.corner_contact;
-    require(1 / (1 + e.local_damping) -
-                (corners ? 1.5 : 1.0) * e.contact_stiffness / 4 >
-              0.01,
+    require(e.step_factor_squared(corners ? 1.5 : 1.0) > 0.01,
             "Solver/Explicit/Contact stiffness factor",
             "the stable step needs 1/(1 + 'Local damping') - f kappa/4 > "
             "0.01, f = 1.5 with the cutter's 'Corner contact' (2D, degree "

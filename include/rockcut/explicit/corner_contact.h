@@ -40,8 +40,8 @@ namespace rockcut
 
     /**
      * Corner-to-surface penalty contact in 2D with Q1 cells. The rigid
-     * obstacle's corners (geometry::Obstacle::corners(), the apexes of the
-     * cutter's rounded edges) are slave points, the rock's exposed faces
+     * obstacle's corners (geometry::Obstacle::reference_corners(), the apexes
+     * of the cutter's rounded edges) are slave points, the rock's exposed faces
      * master segments. A corner at P inside a surviving owned cell (the
      * quadrilateral of its current vertices) is inside the rock; it
      * presses on the nearest exposed face of the local (owned and ghost)

@@ -56,8 +56,9 @@ namespace rockcut
       /** Largest penetration in the interval, m. */
       double max_penetration = 0;
       /**
-       * Deepest obstacle corner inside the rock in the interval, below the
-       * face it presses on, m (measured also with 'Corner contact' off).
+       * Deepest obstacle corner inside the rock in the interval, its
+       * distance to the rock's surface, m (measured also with 'Corner
+       * contact' off).
        */
       double corner_depth = 0;
       /** Steps of the interval with a corner inside a cell unseen. */
@@ -81,9 +82,9 @@ namespace rockcut
      * internal forces (InternalForceOperator), the confining pressure on
      * the current exposed faces (PressureLoad) and the penalty contact
      * against the obstacle at its prescribed position (PenaltyContact).
-     * The obstacle's corners press on the faces they enter
-     * (CornerContact). The next step is the safety factor times the
-     * smallest cell limit (times sqrt(1/(1 + beta) - kappa/4) for contact
+     * With 'Corner contact' the obstacle's corners press on the nearest
+     * exposed face (CornerContact). The next step is the safety factor times
+     * the smallest cell limit (times sqrt(1/(1 + beta) - kappa/4) for contact
      * and local damping; kappa = 0 without contact, 1.5 times the node
      * contact's with the corner springs), or the target step of the
      * mass scaling if that is smaller. The velocity is exchanged between
@@ -206,7 +207,7 @@ namespace rockcut
         return v;
       }
 
-      /** The nodal masses (owned entries). */
+      /** The nodal masses (owned and ghost entries). */
       const VectorType &
       nodal_mass() const
       {

@@ -63,10 +63,23 @@ namespace rockcut
        */
       double contact_stiffness = 1;
       /**
-       * Whether the obstacle's corners press on the rock faces they enter
-       * (CornerContact; 2D Q1 runs against a cutter with corners).
+       * Whether the obstacle's corners press on the rock's nearest exposed
+       * face (CornerContact; 2D Q1 runs against a cutter with corners).
        */
       bool corner_contact = false;
+
+      /**
+       * The square of the stable step's factor for contact and local
+       * damping, 1/(1 + beta) - f kappa/4, with @p springs = f the penalty
+       * springs a node may carry in units of a node spring: 0 without
+       * contact, 1 with node springs, 1.5 with the corner springs too
+       * (doc/explicit.md).
+       */
+      double
+      step_factor_squared(const double springs) const
+      {
+        return 1 / (1 + local_damping) - springs * contact_stiffness / 4;
+      }
       /**
        * Duration over which an eroded cell's force is released, s (0: at
        * once); its mass goes when the release ends.

@@ -55,7 +55,7 @@ namespace rockcut
 
       /**
        * Assemble the nodal masses of the owned cells whose flag in
-       * @p carries is set into @p mass (owned entries valid) and their
+       * @p carries is set into @p mass (owned and ghost entries) and their
        * inverse into @p inverse (0 where a node has no mass).
        */
       void

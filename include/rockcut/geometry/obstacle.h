@@ -65,16 +65,6 @@ namespace rockcut
         return {};
       }
 
-      /** reference_corners() in the current placement. */
-      std::vector<Point<dim>>
-      corners() const
-      {
-        std::vector<Point<dim>> points = reference_corners();
-        for (Point<dim> &p : points)
-          p += current_translation_;
-        return points;
-      }
-
       /** Set the current translation of the body. */
       void
       set_translation(const Tensor<1, dim> &translation);
