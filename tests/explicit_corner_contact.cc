@@ -19,7 +19,7 @@
 
 #include <cmath>
 
-#include "rockcut_tests.h"
+#include "explicit_test_model.h"
 
 using namespace rockcut;
 
@@ -40,38 +40,7 @@ namespace
       "  set Corner contact = " +
       (corner_contact ? "true" : "false") + "\n end\nend\n";
     RunParameters p = read_run_parameters_from_string(
-      rockcut_tests::small_sample_2d() +
-      "include " SOURCE_DIR "/../prm/carthage_limestone.prm\n" +
-      rockcut_tests::elastic_rock() + rockcut_tests::smooth_rock() + R"(
-subsection Cutter
-  set Chamfer size    = 0 mm
-  set Back rake angle = 20 deg
-  set Edge radius     = 0.02 mm
-  set Depth of cut    = 0.015 mm
-  set Cut length      = 0.02 mm
-end
-subsection Erosion
-  set Enable erosion = false
-end
-subsection Boundary conditions
-  set Confining pressure = 0 psi
-end
-subsection Loading
-  set Cutter speed = 1 m/s
-end
-subsection Solver
-  set Time integration = explicit
-  subsection Explicit
-    set Ramp time        = 10 us
-    set Local damping    = 0.8
-    set Target time step = 0.01 us
-    set Output interval  = 20
-  end
-end
-subsection Output
-  set Visualization format = none
-end
-)" + extra);
+      rockcut_tests::sharp_corner_on_elastic_block(extra));
     p.output.screen = false;
     return solver::run_simulation(p, MPI_COMM_WORLD, false);
   }

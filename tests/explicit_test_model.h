@@ -188,6 +188,49 @@ end
 )" + extra;
   }
 
+  /**
+   * A sharp PDC cutter (20 deg back-rake, edge radius 20 um) 15 um deep
+   * in the elastic 4 x 2 mm block of small_sample_2d() (0.125 mm cells at
+   * the surface), moved 20 um at 1 m/s, explicit with a fixed 0.01 us step
+   * and local damping 0.8, with the entries of @p extra appended.
+   */
+  inline std::string
+  sharp_corner_on_elastic_block(const std::string &extra)
+  {
+    return small_sample_2d() +
+           "include " SOURCE_DIR "/../prm/carthage_limestone.prm\n" +
+           elastic_rock() + smooth_rock() + R"(
+subsection Cutter
+  set Chamfer size    = 0 mm
+  set Back rake angle = 20 deg
+  set Edge radius     = 0.02 mm
+  set Depth of cut    = 0.015 mm
+  set Cut length      = 0.02 mm
+end
+subsection Erosion
+  set Enable erosion = false
+end
+subsection Boundary conditions
+  set Confining pressure = 0 psi
+end
+subsection Loading
+  set Cutter speed = 1 m/s
+end
+subsection Solver
+  set Time integration = explicit
+  subsection Explicit
+    set Ramp time        = 10 us
+    set Local damping    = 0.8
+    set Target time step = 0.01 us
+    set Output interval  = 20
+  end
+end
+subsection Output
+  set Visualization format = none
+end
+)" + extra;
+  }
+
   /** The support point and the component of each owned dof (Q1). */
   struct DofPoint
   {

@@ -72,6 +72,7 @@ namespace rockcut
       AssertThrow(dim == 2 && model.fe.degree == 1,
                   ExcMessage("corner contact needs 2D Q1 cells"));
       surface.set_eroded_flags(&model.eroded);
+      state.resize(reference.size());
       rebuild();
     }
 
@@ -125,6 +126,7 @@ namespace rockcut
                 faces.push_back(face);
               }
         }
+      faces_changed = true;
     }
 
     template <int dim>
@@ -171,24 +173,73 @@ namespace rockcut
     }
 
     template <int dim>
+    double
+    CornerContact<dim>::face_stiffness(const Face       &face,
+                                       const VectorType &mass,
+                                       const double      dt) const
+    {
+      // A hanging node has no mass of its own (its force goes to the
+      // nodes it hangs on): the smaller positive mass decides.
+      double m = std::numeric_limits<double>::max();
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          const double m_i = mass.local_element(face.dofs[i][0]);
+          if (m_i > 0)
+            m = std::min(m, m_i);
+        }
+      return m < std::numeric_limits<double>::max() ?
+               0.5 * kappa * m / (dt * dt) :
+               0.0;
+    }
+
+    template <int dim>
+    typename CornerContact<dim>::State
+    CornerContact<dim>::next_state(const State        &previous,
+                                   const SurfacePoint &hit,
+                                   const double        k_face,
+                                   CornerTotals<dim>  &totals) const
+    {
+      State next;
+      next.active = 1;
+      if (previous.active != 1)
+        {
+          // A corner that comes in from outside is as deep as one step
+          // took it; one that was inside the rock already (buried, or
+          // on faces a removal has just exposed) starts unstretched.
+          if (!(k_face > 0))
+            return State();
+          next.stiffness = k_face;
+          next.offset =
+            previous.active == 2 || faces_changed ? hit.distance : 0.0;
+          next.stretch = hit.distance - next.offset;
+          return next;
+        }
+      next.offset  = faces_changed ?
+                       std::max(0.0, hit.distance - previous.stretch) :
+                       std::min(previous.offset, hit.distance);
+      next.stretch = hit.distance - next.offset;
+      next.stiffness =
+        k_face > 0 ? std::min(previous.stiffness, k_face) : previous.stiffness;
+      totals.released += 0.5 * (previous.stiffness - next.stiffness) *
+                         next.stretch * next.stretch;
+      return next;
+    }
+
+    template <int dim>
     void
     CornerContact<dim>::push_face(const Point<dim>   &p,
                                   const SurfacePoint &hit,
-                                  const VectorType   &mass,
-                                  const double        dt,
+                                  const State        &state,
                                   CornerTotals<dim>  &totals,
                                   VectorType         &force) const
     {
-      const Face  &face = faces[hit.face];
-      const double m_a  = mass.local_element(face.dofs[0][0]);
-      const double m_b  = mass.local_element(face.dofs[1][0]);
-      if (!(m_a > 0) || !(m_b > 0))
+      ++totals.n_active;
+      if (!(state.stretch > 0) || !(hit.distance > 0))
         return;
-      // The same stiffness wherever the corner is on the face, so that
-      // sliding along it stores and releases no energy.
-      const double         k = 0.5 * kappa * std::min(m_a, m_b) / (dt * dt);
-      const double         s = hit.position;
-      const Tensor<1, dim> f = k * (p - hit.point);
+      const Face          &face = faces[hit.face];
+      const double         s    = hit.position;
+      const Tensor<1, dim> f =
+        (state.stiffness * state.stretch / hit.distance) * (p - hit.point);
       std::array<double, 2 * dim>       values;
       std::array<unsigned int, 2 * dim> dofs;
       for (unsigned int d = 0; d < dim; ++d)
@@ -200,8 +251,8 @@ namespace rockcut
         }
       layout.distribute(values.data(), dofs.data(), 2 * dim, force);
       totals.force += f;
-      totals.spring_energy += 0.5 * k * hit.distance * hit.distance;
-      ++totals.n_active;
+      totals.spring_energy +=
+        0.5 * state.stiffness * state.stretch * state.stretch;
     }
 
     template <int dim>
@@ -211,14 +262,16 @@ namespace rockcut
                               const VectorType     &mass,
                               const double          dt,
                               const bool            measure_only,
-                              VectorType           &force) const
+                              VectorType           &force)
     {
       CornerTotals<dim> totals;
       BoundingBox<dim>  near = search_box;
       near.extend(1e-3 * search_box.side_length(0));
-      for (const Point<dim> &corner : reference)
+      // The new states of the corners this rank holds, 0 for the others.
+      std::vector<double> local(4 * reference.size(), 0.0);
+      for (unsigned int c = 0; c < reference.size(); ++c)
         {
-          const Point<dim> p = corner + translation;
+          const Point<dim> p = reference[c] + translation;
           if (!near.point_inside(p))
             continue;
           for (const Cell &cell : cells)
@@ -230,16 +283,41 @@ namespace rockcut
                 continue;
               const SurfacePoint hit = nearest_face(p, u);
               if (hit.face < 0 || hit.distance > cell.diameter)
-                ++totals.n_buried;
+                {
+                  ++totals.n_buried;
+                  local[4 * c] = 2;
+                }
               else
                 {
                   totals.max_depth = std::max(totals.max_depth, hit.distance);
-                  if (!measure_only)
-                    push_face(p, hit, mass, dt, totals, force);
+                  if (measure_only)
+                    break;
+                  const State next =
+                    next_state(state[c],
+                               hit,
+                               face_stiffness(faces[hit.face], mass, dt),
+                               totals);
+                  if (next.active == 1)
+                    push_face(p, hit, next, totals, force);
+                  local[4 * c]     = next.active;
+                  local[4 * c + 1] = next.stiffness;
+                  local[4 * c + 2] = next.offset;
+                  local[4 * c + 3] = next.stretch;
                 }
               break;
             }
         }
+      faces_changed = false;
+      if (measure_only)
+        return totals;
+      // One rank holds a corner's cell; the others learn its state.
+      std::vector<double> global(local.size());
+      Utilities::MPI::max(local, model.comm, global);
+      for (unsigned int c = 0; c < reference.size(); ++c)
+        state[c] = State{global[4 * c],
+                         global[4 * c + 1],
+                         global[4 * c + 2],
+                         global[4 * c + 3]};
       return totals;
     }
 

@@ -242,12 +242,16 @@ namespace rockcut
       else
         energy.pressure_work +=
           pressure_load.apply(u, increment, factor, force);
+      // The corner springs' stiffness follows the target step, which the
+      // step never exceeds, rather than the step's fluctuations.
       if (corner)
         last_corner =
           corner->apply(u,
                         obstacle->translation(),
                         mass,
-                        last_step,
+                        parameters.target_time_step > 0 ?
+                          parameters.target_time_step :
+                          last_step,
                         !parameters.corner_contact || !(last_step > 0),
                         force);
       force.compress(VectorOperation::add);
@@ -269,6 +273,8 @@ namespace rockcut
       last_contact.n_contact += last_corner.n_active;
       if (update)
         {
+          // (A removal's re-evaluation books the springs' change itself.)
+          energy.removed_springs += last_corner.released;
           interval_corner_depth =
             std::max(interval_corner_depth, last_corner.max_depth);
           interval_buried += last_corner.n_buried > 0 ? 1 : 0;

@@ -118,18 +118,18 @@ namespace rockcut
         declare_entry(
           prm,
           "Corner contact",
-          "false",
+          "true",
           Patterns::Bool(),
           "Let the obstacle's corners (the apexes of the cutter's rounded "
           "edges) press on the rock's nearest exposed face, as a second "
           "contact pass of penalty springs of half the node stiffness; "
           "node-to-surface contact alone lets a corner through a face "
-          "between two nodes. 2D runs with polynomial degree 1 only; with it "
-          "the time step is reduced by sqrt(1/(1 + beta) - 1.5 kappa/4). "
-          "Experimental: its springs can still start deep and change "
-          "stiffness between faces, which fails the energy balance of some "
-          "cuts (doc/explicit.md). false: the corners' depth in the rock is "
-          "still measured and reported. No unit.");
+          "between two nodes. A spring that starts inside the rock (on "
+          "faces a removal has just exposed) starts unstretched, and its "
+          "stiffness only falls within a contact (doc/explicit.md). 2D runs "
+          "with polynomial degree 1 only; with it the time step is reduced "
+          "by sqrt(1/(1 + beta) - 1.5 kappa/4). false: the corners' depth in "
+          "the rock is still measured and reported. No unit.");
         declare_entry(prm,
                       "Ramp time",
                       "0.5 ms",

@@ -36,6 +36,12 @@ namespace rockcut
       double max_depth = 0;
       /** The energy of the corner springs, J (J/m in 2D). */
       double spring_energy = 0;
+      /**
+       * The spring energy released this evaluation because a spring's
+       * stiffness fell (J, J/m in 2D): lost from the springs, not put into
+       * the rock.
+       */
+      double released = 0;
     };
 
     /**
@@ -43,21 +49,37 @@ namespace rockcut
      * obstacle's corners (geometry::Obstacle::reference_corners(), the apexes
      * of the cutter's rounded edges) are slave points, the rock's exposed faces
      * master segments. A corner at P inside a surviving owned cell (the
-     * quadrilateral of its current vertices) is inside the rock; it
-     * presses on the nearest exposed face of the local (owned and ghost)
+     * quadrilateral of its current vertices) is inside the rock, at the
+     * distance d from the nearest exposed face of the local (owned and ghost)
      * cells: with q = a + s (b - a) the point of that face nearest to P
-     * (s in [0, 1]), the spring energy k |P - q|^2/2 pushes the face's
-     * nodes by (1 - s) k (P - q) and s k (P - q), and the obstacle by the
-     * reaction. The distance to the surface is continuous as P moves
-     * across cells and faces, and these forces are its exact gradient, so
-     * the spring is conservative while k stays: k = (kappa/2) min(m_a,
-     * m_b)/dt^2 from the face's two nodal masses (assembled, mass-scaled),
-     * the same at every s, which adds at most kappa/(2 dt^2) to omega^2 of
-     * the pair, half of what a node's contact spring adds; the time step
-     * allows for both (ExplicitDynamics::step_factor()). It is
-     * frictionless. Without this pass a corner enters a cell between two
-     * nodes, crushes it from inside, and its back nodes end up inside the
-     * obstacle; when erosion then exposes them, the node springs throw
+     * (s in [0, 1]), the spring energy k e^2/2 of the stretch e = d - d0
+     * pushes the face's nodes by (1 - s) k e n and s k e n (n = (P - q)/d),
+     * and the obstacle by the reaction. d is continuous as P moves across
+     * cells and faces and these forces are the exact gradient, so the
+     * spring is conservative while k and d0 stay.
+     *
+     * Each corner's contact has a state (k, d0, e), the same on every rank:
+     * - a corner that comes in from outside starts with d0 = 0 (it is as
+     *   deep as one step took it, as a node's spring); one that meets a
+     *   face while already inside the rock (buried, or on faces a removal
+     *   has just exposed) starts with d0 = d, no force, instead of an energy
+     *   nothing put in; d0 only falls (d0 = min(d0, d)), which takes no
+     *   energy;
+     * - k = (kappa/2) m/dt^2 from the face's smaller positive nodal mass
+     *   (assembled, mass-scaled; a hanging node has none of its own) and
+     *   the step dt given (no shorter than the step taken), and it only
+     *   falls within a contact, so that the
+     *   pair's omega^2 grows by at most kappa/(2 dt^2), half of what a node's
+     *   spring adds (ExplicitDynamics::step_factor() allows for both); the
+     *   energy a falling k releases is reported as released;
+     * - after a removal changes the faces the stretch e is kept (d0 = d -
+     *   e, or 0 if that is negative), so a new nearest face neither loads
+     *   nor unloads the spring;
+     * - it ends when the corner is in no surviving cell of any rank.
+     *
+     * It is frictionless. Without this pass a corner enters a cell between
+     * two nodes, crushes it from inside, and its back nodes end up inside
+     * the obstacle; when erosion then exposes them, the node springs throw
      * them out with an energy nothing put in.
      */
     template <int dim>
@@ -79,7 +101,8 @@ namespace rockcut
 
       /**
        * Collect the surviving owned cells and the exposed faces of the
-       * surviving local cells near the search box (after erosion).
+       * surviving local cells near the search box (after erosion); the
+       * next apply() keeps each contact's stretch on the new faces.
        */
       void
       rebuild();
@@ -88,8 +111,10 @@ namespace rockcut
        * The corner forces at the displacement @p u (owned and ghost
        * entries read) with the obstacle translated by @p translation,
        * nodal masses @p mass (owned and ghost entries) and the step @p dt,
-       * added to the local entries of @p force (before its compress). With
-       * @p measure_only the depth is measured and nothing is applied.
+       * added to the local entries of @p force (before its compress), and
+       * the contacts' state updated on all ranks (collective). With
+       * @p measure_only the depth is measured and nothing is applied or
+       * updated.
        */
       CornerTotals<dim>
       apply(const VectorType     &u,
@@ -97,7 +122,7 @@ namespace rockcut
             const VectorType     &mass,
             const double          dt,
             const bool            measure_only,
-            VectorType           &force) const;
+            VectorType           &force);
 
     private:
       /** A surviving owned cell near the search box. */
@@ -118,6 +143,22 @@ namespace rockcut
         std::array<std::array<unsigned int, dim>, 2> dofs;
         /** Reference positions of the two vertices. */
         std::array<Point<dim>, 2> vertices;
+      };
+
+      /** The state of one corner's contact (0 while out of contact). */
+      struct State
+      {
+        /**
+         * 1 in contact, 2 inside the rock too far from its faces (buried),
+         * 0 outside (a double for the reduction).
+         */
+        double active = 0;
+        /** The spring's stiffness k, N/m (N/m^2 in 2D). */
+        double stiffness = 0;
+        /** The depth d0 at which the spring is unstretched, m. */
+        double offset = 0;
+        /** The stretch e = d - d0, m. */
+        double stretch = 0;
       };
 
       /** Where a corner meets the surface. */
@@ -149,14 +190,30 @@ namespace rockcut
       nearest_face(const Point<dim> &p, const VectorType &u) const;
 
       /**
-       * The corner spring of corner @p p on @p hit at step @p dt: its
-       * nodal forces into @p force, its force and energy into @p totals.
+       * The state @p next of a contact in state @p previous (possibly
+       * out of contact) whose corner is at @p hit, with the face's
+       * stiffness @p k_face; a fall of k goes into @p totals.
+       */
+      State
+      next_state(const State        &previous,
+                 const SurfacePoint &hit,
+                 const double        k_face,
+                 CornerTotals<dim>  &totals) const;
+
+      /** The stiffness of a spring on @p face at step @p dt (0: none). */
+      double
+      face_stiffness(const Face       &face,
+                     const VectorType &mass,
+                     const double      dt) const;
+
+      /**
+       * The spring of state @p s of corner @p p on @p hit: its nodal
+       * forces into @p force, its force and energy into @p totals.
        */
       void
       push_face(const Point<dim>   &p,
                 const SurfacePoint &hit,
-                const VectorType   &mass,
-                const double        dt,
+                const State        &s,
                 CornerTotals<dim>  &totals,
                 VectorType         &force) const;
 
@@ -168,6 +225,10 @@ namespace rockcut
       double                        kappa;
       std::vector<Cell>             cells;
       std::vector<Face>             faces;
+      /** Each corner's contact state, the same on every rank. */
+      std::vector<State> state;
+      /** Whether the faces changed since the last apply(). */
+      bool faces_changed = false;
     };
   } // namespace explicit_dynamics
 } // namespace rockcut

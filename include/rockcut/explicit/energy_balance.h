@@ -21,7 +21,8 @@ namespace rockcut
      * bulk viscosity and mass damping, friction, the penalty springs, and
      * what erosion removed (the elastic energy of the removed cells, the
      * energy of the penalty springs their removal released, and the
-     * kinetic energy of their mass).
+     * kinetic energy of their mass); removed_springs also holds the energy
+     * a corner spring releases when its stiffness falls.
      */
     struct EnergyBalance
     {

@@ -66,7 +66,7 @@ namespace rockcut
        * Whether the obstacle's corners press on the rock's nearest exposed
        * face (CornerContact; 2D Q1 runs against a cutter with corners).
        */
-      bool corner_contact = false;
+      bool corner_contact = true;
 
       /**
        * The square of the stable step's factor for contact and local
