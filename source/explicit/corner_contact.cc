@@ -200,8 +200,8 @@ namespace rockcut
                                    CornerTotals<dim>  &totals) const
     {
       State next;
-      next.active = 1;
-      if (previous.active != 1)
+      next.active = State::in_contact;
+      if (previous.active != State::in_contact)
         {
           // A corner that comes in from outside is as deep as one step
           // took it; one that was inside the rock already (buried, or
@@ -209,9 +209,10 @@ namespace rockcut
           if (!(k_face > 0))
             return State();
           next.stiffness = k_face;
-          next.offset =
-            previous.active == 2 || faces_changed ? hit.distance : 0.0;
-          next.stretch = hit.distance - next.offset;
+          next.offset    = previous.active == State::buried || faces_changed ?
+                             hit.distance :
+                             0.0;
+          next.stretch   = hit.distance - next.offset;
           return next;
         }
       next.offset  = faces_changed ?
@@ -285,7 +286,7 @@ namespace rockcut
               if (hit.face < 0 || hit.distance > cell.diameter)
                 {
                   ++totals.n_buried;
-                  local[4 * c] = 2;
+                  local[4 * c] = State::buried;
                 }
               else
                 {
@@ -297,7 +298,7 @@ namespace rockcut
                                hit,
                                face_stiffness(faces[hit.face], mass, dt),
                                totals);
-                  if (next.active == 1)
+                  if (next.active == State::in_contact)
                     push_face(p, hit, next, totals, force);
                   local[4 * c]     = next.active;
                   local[4 * c + 1] = next.stiffness;

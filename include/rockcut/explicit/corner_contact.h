@@ -148,11 +148,13 @@ namespace rockcut
       /** The state of one corner's contact (0 while out of contact). */
       struct State
       {
+        /** Values of 'active' (doubles for the reduction over the ranks). */
+        static constexpr double outside = 0, in_contact = 1, buried = 2;
         /**
-         * 1 in contact, 2 inside the rock too far from its faces (buried),
-         * 0 outside (a double for the reduction).
+         * in_contact, buried (inside the rock too far from its faces) or
+         * outside.
          */
-        double active = 0;
+        double active = outside;
         /** The spring's stiffness k, N/m (N/m^2 in 2D). */
         double stiffness = 0;
         /** The depth d0 at which the spring is unstretched, m. */
