@@ -266,6 +266,12 @@ main(int argc, char **argv)
              "Confinements = 0 MPa, -5 MPa\nend",
              {"Confinements", "allowed"});
   check_case(log,
+             "crushed particles with quadratic cells",
+             "subsection Discretization\n set Polynomial degree = 2\nend\n"
+             "subsection Solver\n subsection Explicit\n  set Crushed "
+             "particles = true\n end\nend",
+             {"Solver/Explicit/Crushed particles", "Polynomial degree = 1"});
+  check_case(log,
              "missing include",
              "include nowhere.prm",
              {"nowhere.prm", "cannot open"});

@@ -130,18 +130,6 @@ namespace rockcut
     }
 
     template <int dim>
-    Point<dim>
-    CornerContact<dim>::current(const Point<dim>                    &x,
-                                const std::array<unsigned int, dim> &dofs,
-                                const VectorType                    &u) const
-    {
-      Point<dim> y = x;
-      for (unsigned int d = 0; d < dim; ++d)
-        y[d] += u.local_element(dofs[d]);
-      return y;
-    }
-
-    template <int dim>
     typename CornerContact<dim>::SurfacePoint
     CornerContact<dim>::nearest_face(const Point<dim> &p,
                                      const VectorType &u) const
@@ -151,9 +139,9 @@ namespace rockcut
       for (unsigned int k = 0; k < faces.size(); ++k)
         {
           const Point<dim> a =
-            current(faces[k].vertices[0], faces[k].dofs[0], u);
+            current_position<dim>(faces[k].vertices[0], faces[k].dofs[0], u);
           const Point<dim> b =
-            current(faces[k].vertices[1], faces[k].dofs[1], u);
+            current_position<dim>(faces[k].vertices[1], faces[k].dofs[1], u);
           const Tensor<1, dim> edge   = b - a;
           const double         length = edge.norm_square();
           const double         s =
@@ -279,7 +267,7 @@ namespace rockcut
             {
               std::array<Point<dim>, 4> x;
               for (unsigned int v = 0; v < 4; ++v)
-                x[v] = current(cell.vertices[v], cell.dofs[v], u);
+                x[v] = current_position<dim>(cell.vertices[v], cell.dofs[v], u);
               if (!in_quadrilateral(p, x))
                 continue;
               const SurfacePoint hit = nearest_face(p, u);

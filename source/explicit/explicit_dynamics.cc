@@ -72,10 +72,24 @@ namespace rockcut
                                  &mass,
                                  &inverse_mass,
                                  &pressure_force,
-                                 &mean_velocity})
+                                 &mean_velocity,
+                                 &particle_dissipative})
         layout.reinit(*vector);
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         cell_index[layout.cells()[c]->active_cell_index()] = c;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::enable_crushed_particles(
+      const ParticleContactParameters    &contact,
+      const std::set<types::boundary_id> &boundaries,
+      const BoundingBox<dim>             &search_box)
+    {
+      AssertThrow(obstacle != nullptr,
+                  ExcMessage("crushed particles need an obstacle"));
+      particles = std::make_unique<CrushedParticles<dim>>(
+        model, layout, boundaries, search_box, contact);
     }
 
     template <int dim>
@@ -90,9 +104,12 @@ namespace rockcut
       // and beta < 1 keep it real).
       // The corner springs add half a node spring where they act on
       // nodes that are in contact themselves.
-      const double springs = !penalty                            ? 0.0 :
-                             corner && parameters.corner_contact ? 1.5 :
-                                                                   1.0;
+      // The particles' springs add a quarter node spring per grain; a
+      // node carries up to two of them.
+      const double springs = (!penalty                            ? 0.0 :
+                              corner && parameters.corner_contact ? 1.5 :
+                                                                    1.0) +
+                             (particles ? 0.5 : 0.0);
       return std::sqrt(parameters.step_factor_squared(springs));
     }
 
@@ -155,7 +172,7 @@ namespace rockcut
     void
     ExplicitDynamics<dim>::update_velocity(const double dt_mean)
     {
-      double work = 0, drift = 0;
+      double work = 0, drift = 0, particle_work = 0;
       // The running mean follows v with the exact decay of a step.
       const double follow =
         1 - std::exp(-dt_mean / parameters.local_damping_time);
@@ -177,12 +194,17 @@ namespace rockcut
           // energies() telescopes with.
           const double damping_force = force.local_element(i) - f;
           work += damping_force * 0.5 * (v_old + v_new) * dt_mean;
+          // The particles' dashpots and friction on the node: their work
+          // is dissipated (booked with friction).
+          particle_work += particle_dissipative.local_element(i) * 0.5 *
+                           (v_old + v_new) * dt_mean;
           drift += damping_force * v_mean * dt_mean;
           v_mean += follow * (v_new - v_mean);
           v.local_element(i) = v_new;
         }
       energy.damping += work;
       energy.damping_drift += drift;
+      energy.friction -= particle_work;
     }
 
     template <int dim>
@@ -193,6 +215,13 @@ namespace rockcut
       const double dt_mean = steps == 0 ? 0.5 * dt : 0.5 * (last_step + dt);
       layout.zero_supported(force);
       update_velocity(dt_mean);
+      if (particles)
+        {
+          // The particles are the same on every rank: rank 0 books them.
+          const double work = particles->advance(dt_mean, dt);
+          if (Utilities::MPI::this_mpi_process(model.comm) == 0)
+            energy.friction -= work;
+        }
       v.update_ghost_values();
       layout.interpolate_hanging(v);
       for (unsigned int i = 0; i < n_local(v); ++i)
@@ -254,6 +283,16 @@ namespace rockcut
                           last_step,
                         !parameters.corner_contact || !(last_step > 0),
                         force);
+      if (update && last_step > 0)
+        obstacle_velocity = motion_step / last_step;
+      const Tensor<1, dim> cutter_dissipative =
+        last_particles.cutter_dissipative_force;
+      if (particles)
+        {
+          apply_particles(update);
+          if (update)
+            energy.friction += last_particles.slip_dissipation;
+        }
       force.compress(VectorOperation::add);
       if (separate_pressure)
         force += pressure_force;
@@ -269,15 +308,24 @@ namespace rockcut
                        force,
                        separate_pressure ? &pressure_force : nullptr);
       energy.friction += last_contact.friction_work;
-      last_contact.force += last_corner.force;
-      last_contact.n_contact += last_corner.n_active;
+      last_contact.force += last_corner.force + last_particles.cutter_force;
+      last_contact.n_contact +=
+        last_corner.n_active + last_particles.n_cutter_contacts;
       if (update)
         {
+          // The dissipative part of the cutter's force on the particles
+          // does work on the cutter's side of those contacts.
+          energy.friction +=
+            0.5 *
+            (cutter_dissipative + last_particles.cutter_dissipative_force) *
+            motion_step;
           // (A removal's re-evaluation books the springs' change itself.)
           energy.removed_springs += last_corner.released;
           interval_corner_depth =
             std::max(interval_corner_depth, last_corner.max_depth);
           interval_buried += last_corner.n_buried > 0 ? 1 : 0;
+          interval_through =
+            std::max(interval_through, last_particles.n_through_faces);
           energy.cutter_work +=
             0.5 * (contact_force + last_contact.force) * motion_step;
           interval_force += last_contact.force;
@@ -288,6 +336,49 @@ namespace rockcut
             std::max(interval_penetration, last_contact.max_penetration);
         }
       contact_force = last_contact.force;
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::apply_particles(const bool update)
+    {
+      particle_dissipative = 0;
+      // The springs' stiffness follows the target step, as the corners'.
+      const double dt_k = parameters.target_time_step > 0 ?
+                            parameters.target_time_step :
+                            (last_step > 0 ? last_step : next_step);
+      last_particles    = particles->apply(
+        u,
+        v,
+        *obstacle,
+        obstacle_velocity,
+        dt_k,
+        update ? last_step : 0.0,
+        force,
+        particle_dissipative);
+      particle_dissipative.compress(VectorOperation::add);
+    }
+
+    template <int dim>
+    void
+    ExplicitDynamics<dim>::create_particles()
+    {
+      if (!particles)
+        return;
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        {
+          const auto         cell  = layout.cells()[c];
+          const unsigned int index = cell->active_cell_index();
+          // Failed cells (1) leave their mass; loose fragments (2) go.
+          if (model.eroded[index] != 1 || known_eroded[index])
+            continue;
+          double m = 0;
+          for (unsigned int a = 0; a < layout.nodes_per_cell; ++a)
+            m += lumped_mass.node_mass(c, a);
+          energy.removed_kinetic -= particles->create(
+            cell, m * lumped_mass.scaling(c), u, v, *obstacle);
+        }
+      particles->add_created();
     }
 
     template <int dim>
@@ -370,6 +461,12 @@ namespace rockcut
     void
     ExplicitDynamics<dim>::update_mass()
     {
+      if (particles)
+        {
+          const double loose = particles->remove_loose(u, *obstacle);
+          if (Utilities::MPI::this_mpi_process(model.comm) == 0)
+            energy.removed_kinetic += loose;
+        }
       if (Utilities::MPI::max(internal.finish_releases(), model.comm) > 0)
         energy.removed_kinetic -= reassemble_mass();
       update_mass_scaling();
@@ -394,6 +491,7 @@ namespace rockcut
     void
     ExplicitDynamics<dim>::update_after_removal()
     {
+      create_particles();
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         {
           const unsigned int index = layout.cells()[c]->active_cell_index();
@@ -408,16 +506,20 @@ namespace rockcut
       pressure_load.rebuild();
       // The penalty springs of nodes the removal takes out of contact (or
       // whose stiffness falls with their mass) go with the removed cells.
-      const double springs =
-        (penalty ? penalty->spring_energy() : 0.0) + last_corner.spring_energy;
+      const double springs = (penalty ? penalty->spring_energy() : 0.0) +
+                             last_corner.spring_energy +
+                             last_particles.spring_energy;
       if (penalty)
         penalty->rebuild();
       if (corner)
         corner->rebuild();
+      if (particles)
+        particles->rebuild(mass);
       evaluate_forces(false, Tensor<1, dim>());
       if (penalty)
-        energy.removed_springs +=
-          springs - penalty->spring_energy() - last_corner.spring_energy;
+        energy.removed_springs += springs - penalty->spring_energy() -
+                                  last_corner.spring_energy -
+                                  last_particles.spring_energy;
     }
 
     template <int dim>
@@ -442,9 +544,17 @@ namespace rockcut
       summary.mean_load_parameter = interval_load / std::max(summary.steps, 1u);
       summary.corner_depth = Utilities::MPI::max(interval_corner_depth, comm);
       summary.buried_corner_steps = Utilities::MPI::max(interval_buried, comm);
-      interval_corner_depth       = 0;
-      interval_buried             = 0;
-      interval_force              = Tensor<1, dim>();
+      if (particles)
+        {
+          summary.particles         = particles->n_particles();
+          summary.particles_created = particles->n_created();
+          summary.particles_through_faces =
+            Utilities::MPI::max(interval_through, comm);
+          interval_through = 0;
+        }
+      interval_corner_depth = 0;
+      interval_buried       = 0;
+      interval_force        = Tensor<1, dim>();
       interval_contact.clear();
       interval_penetration = 0;
       interval_load        = 0;
@@ -476,8 +586,11 @@ namespace rockcut
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         if (!model.is_eroded(layout.cells()[c]))
           local.elastic += internal.elastic_energy(c, u);
-      local.contact_springs =
-        (penalty ? penalty->spring_energy() : 0.0) + last_corner.spring_energy;
+      local.contact_springs = (penalty ? penalty->spring_energy() : 0.0) +
+                              last_corner.spring_energy +
+                              last_particles.spring_energy;
+      if (particles && Utilities::MPI::this_mpi_process(model.comm) == 0)
+        local.kinetic += particles->kinetic_energy(dt_mean);
       return local.sum(model.comm);
     }
 

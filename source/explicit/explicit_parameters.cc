@@ -130,6 +130,51 @@ namespace rockcut
           "with polynomial degree 1 only; with it the time step is reduced "
           "by sqrt(1/(1 + beta) - 1.5 kappa/4). false: the corners' depth in "
           "the rock is still measured and reported. No unit.");
+        declare_entry(
+          prm,
+          "Crushed particles",
+          "false",
+          Patterns::Bool(),
+          "Keep the mass of every cell that fails by an open crack or by the "
+          "mesh controls as a rigid disc of crushed rock at its centroid, with "
+          "its velocity and the largest radius inside the cell; the discs "
+          "press on the cutter, on the rock's exposed faces and on each "
+          "other (penalty springs of a quarter of the node stiffness, a "
+          "normal dashpot, Coulomb friction: the cutter's coefficient against "
+          "the cutter, tan of the rock's residual friction angle otherwise), "
+          "and leave when nothing lies within their radius. Cells of loose "
+          "fragments leave as before. 2D runs with polynomial degree 1 only; "
+          "the time step is reduced by a further half node spring "
+          "(doc/explicit.md). No unit.");
+        declare_entry(
+          prm,
+          "Particle damping ratio",
+          "0.3",
+          QuantityPattern(Quantity::dimensionless, 0, 1),
+          "The normal dashpot of the crushed particles' contacts as a "
+          "fraction of its critical value 2 sqrt(k m): the energy a grain "
+          "collision loses (0.3: a restitution of about 0.37). "
+          "Dimensionless.");
+        declare_entry(
+          prm,
+          "Particle stiffness factor",
+          "0.125",
+          QuantityPattern(Quantity::dimensionless, 0, 0.25, true),
+          "The crushed particles' contact springs as the fraction f of m/dt^2 "
+          "(m the smaller mass of the pair, dt the mass-scaling target step; "
+          "2 f against the cutter). A disc with n contacts has omega dt <= "
+          "sqrt(n f); with 1/8 that stays below the dashpot's stability limit "
+          "up to 17 contacts. Dimensionless.");
+        declare_entry(
+          prm,
+          "Particle escape height",
+          "0 mm",
+          QuantityPattern(Quantity::length, -1, 1),
+          "A crushed particle whose centre rises above this height over the "
+          "original rock surface (y = 0) leaves as debris: in plane strain it "
+          "has no side to leave by and would pile up on the cutter without "
+          "bound, where in a real cut it flows round the cutter and away "
+          "with the mud. Unit: length.");
         declare_entry(prm,
                       "Ramp time",
                       "0.5 ms",
@@ -202,7 +247,14 @@ namespace rockcut
         prm.get("Local damping velocity") == std::string("fluctuation");
       contact_stiffness =
         number("Contact stiffness factor", Quantity::dimensionless);
-      corner_contact   = prm.get_bool("Corner contact");
+      corner_contact    = prm.get_bool("Corner contact");
+      crushed_particles = prm.get_bool("Crushed particles");
+      particle_damping_ratio =
+        number("Particle damping ratio", Quantity::dimensionless);
+      particle_escape_height =
+        number("Particle escape height", Quantity::length);
+      particle_stiffness =
+        number("Particle stiffness factor", Quantity::dimensionless);
       ramp_time        = number("Ramp time", Quantity::time);
       release_time     = number("Release time", Quantity::time);
       output_interval  = prm.get_integer("Output interval");

@@ -69,7 +69,10 @@ namespace rockcut
           << r.cutting_force << " N  Fn " << r.normal_force << " N  contact "
           << r.active_set_size << "  KE/IE " << std::setprecision(3)
           << (internal != 0 ? x.energy.kinetic / internal : 0.0) << "  balance "
-          << x.energy.error() << std::endl;
+          << x.energy.error();
+      if (p.explicit_solver.crushed_particles)
+        out << "  particles " << x.particles;
+      out << std::endl;
     }
 
     namespace
@@ -136,8 +139,11 @@ namespace rockcut
       double               smallest_step = std::numeric_limits<double>::max();
       double               corner_depth  = 0;
       unsigned int         buried        = 0;
+      unsigned int         particles_max = 0, through = 0;
       for (const ExplicitRecord &r : records)
         {
+          particles_max = std::max(particles_max, r.particles);
+          through       = std::max(through, r.particles_through_faces);
           smallest_step = std::min(smallest_step, r.time_step);
           corner_depth  = std::max(corner_depth, r.corner_depth);
           buried += r.buried_corner_steps;
@@ -170,6 +176,15 @@ namespace rockcut
         {"mass_scaling_largest_factor", mass.largest_factor},
         {"corner_depth_max_m", corner_depth},
         {"buried_corner_steps", double(buried)}};
+      if (p.explicit_solver.crushed_particles)
+        {
+          result.metrics.emplace_back("crushed_particles_created",
+                                      double(records.back().particles_created));
+          result.metrics.emplace_back("crushed_particles_alive_max",
+                                      double(particles_max));
+          result.metrics.emplace_back("particle_face_crossings_max",
+                                      double(through));
+        }
       result.checks.push_back(
         {"quasi-static: kinetic / internal energy over the steady window",
          window.kinetic_ratio,

@@ -70,6 +70,25 @@ namespace rockcut
     {
       dynamics.set_friction_on_total_normal_stress(
         p.contact.friction_on_total_normal_stress);
+      if (p.explicit_solver.crushed_particles)
+        {
+          // Crushed rock slides on crushed rock and on the rock at the
+          // residual friction angle.
+          const double residual =
+            p.material.softening.residual_friction_angle >= 0 ?
+              p.material.softening.residual_friction_angle :
+              p.material.yield.friction_angle;
+          ParticleContactParameters contact;
+          contact.stiffness       = p.explicit_solver.particle_stiffness;
+          contact.damping_ratio   = p.explicit_solver.particle_damping_ratio;
+          contact.cutter_friction = p.contact.friction_coefficient;
+          contact.rock_friction   = std::tan(residual);
+          contact.escape_height   = p.explicit_solver.particle_escape_height;
+          dynamics.enable_crushed_particles(
+            contact,
+            p.contact.boundaries,
+            solver::swept_box(*obstacle, path, p.contact.search_margin));
+        }
     }
 
     template <int dim>
@@ -244,14 +263,17 @@ namespace rockcut
       result.steps.push_back(r);
 
       ExplicitRecord x;
-      x.time                = t;
-      x.steps               = c.dynamics.n_steps();
-      x.energy              = c.dynamics.energies().scaled(width);
-      x.interval_steps      = interval.steps;
-      x.contact_steps       = interval.contact_steps;
-      x.time_step           = c.dynamics.time_step();
-      x.corner_depth        = interval.corner_depth;
-      x.buried_corner_steps = interval.buried_corner_steps;
+      x.time                    = t;
+      x.steps                   = c.dynamics.n_steps();
+      x.energy                  = c.dynamics.energies().scaled(width);
+      x.interval_steps          = interval.steps;
+      x.contact_steps           = interval.contact_steps;
+      x.time_step               = c.dynamics.time_step();
+      x.corner_depth            = interval.corner_depth;
+      x.buried_corner_steps     = interval.buried_corner_steps;
+      x.particles               = interval.particles;
+      x.particles_created       = interval.particles_created;
+      x.particles_through_faces = interval.particles_through_faces;
       records.push_back(x);
       if (forces_file)
         forces_file->write(r);

@@ -172,11 +172,21 @@ namespace rockcut
       solver.time_integration == solver::TimeIntegration::explicit_dynamics &&
       is_cutter && dimension == 2 && discretization.polynomial_degree == 1 &&
       e.corner_contact;
-    require(e.step_factor_squared(corners ? 1.5 : 1.0) > 0.01,
+    require(!e.crushed_particles ||
+              (solver.time_integration ==
+                 solver::TimeIntegration::explicit_dynamics &&
+               dimension == 2 && discretization.polynomial_degree == 1),
+            "Solver/Explicit/Crushed particles",
+            "crushed particles need the explicit engine ('Solver/Time "
+            "integration = explicit') in 2D with 'Polynomial degree = 1'; set "
+            "it to false");
+    require(e.step_factor_squared((corners ? 1.5 : 1.0) +
+                                  (e.crushed_particles ? 0.5 : 0.0)) > 0.01,
             "Solver/Explicit/Contact stiffness factor",
             "the stable step needs 1/(1 + 'Local damping') - f kappa/4 > "
             "0.01, f = 1.5 with the cutter's 'Corner contact' (2D, degree "
-            "1), else 1; lower the factor");
+            "1), else 1, and 0.5 more with 'Crushed particles'; lower the "
+            "factor");
     if (simulation_type == SimulationType::calibration)
       {
         // Fail at parse time (and in --validate) on what the fit would

@@ -160,7 +160,8 @@ namespace rockcut
         if (cell->is_locally_owned() && !model.is_eroded(cell) &&
             !connected[cell->active_cell_index()])
           {
-            model.eroded[cell->active_cell_index()] = 1;
+            // 2: a loose fragment (1: failed), for what keeps the mass.
+            model.eroded[cell->active_cell_index()] = 2;
             volume += cell->measure();
             ++n_cells;
           }

@@ -181,12 +181,6 @@ namespace rockcut
       vertex_dofs(
         const typename DoFHandler<dim>::active_cell_iterator &cell) const;
 
-      /** The current position of a point with reference @p x and dofs. */
-      Point<dim>
-      current(const Point<dim>                    &x,
-              const std::array<unsigned int, dim> &dofs,
-              const VectorType                    &u) const;
-
       /** The exposed face nearest to @p p. */
       SurfacePoint
       nearest_face(const Point<dim> &p, const VectorType &u) const;

@@ -10,6 +10,7 @@
 
 #include <rockcut/solver/fe_model.h>
 
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -22,6 +23,22 @@ namespace rockcut
 
     /** The vectors of the explicit engine: owned and ghost (relevant) dofs. */
     using VectorType = LinearAlgebra::distributed::Vector<double>;
+
+    /**
+     * The current position x + u of a node with reference position @p x
+     * and local dof indices @p dofs (one per component) in @p u.
+     */
+    template <int dim>
+    inline Point<dim>
+    current_position(const Point<dim>                    &x,
+                     const std::array<unsigned int, dim> &dofs,
+                     const VectorType                    &u)
+    {
+      Point<dim> y = x;
+      for (unsigned int d = 0; d < dim; ++d)
+        y[d] += u.local_element(dofs[d]);
+      return y;
+    }
 
     /**
      * The dofs of a model as the explicit engine uses them. Vectors are

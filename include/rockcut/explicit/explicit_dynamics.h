@@ -5,6 +5,7 @@
 #define rockcut_explicit_explicit_dynamics_h
 
 #include <rockcut/explicit/corner_contact.h>
+#include <rockcut/explicit/crushed_particles.h>
 #include <rockcut/explicit/dof_layout.h>
 #include <rockcut/explicit/energy_balance.h>
 #include <rockcut/explicit/explicit_parameters.h>
@@ -63,6 +64,13 @@ namespace rockcut
       double corner_depth = 0;
       /** Steps of the interval with a corner inside a cell unseen. */
       unsigned int buried_corner_steps = 0;
+      /** Crushed particles alive at the last step, and made so far. */
+      unsigned int particles = 0, particles_created = 0;
+      /**
+       * The most face contacts of one rank in a step of the interval with
+       * a particle's centre through the face (should stay 0).
+       */
+      unsigned int particles_through_faces = 0;
       /**
        * The mean load parameter of the obstacle over the interval (where
        * the mean force acts; 0 without a motion).
@@ -262,6 +270,17 @@ namespace rockcut
         total_normal_friction = enabled;
       }
 
+      /**
+       * Keep the mass of failed cells as crushed particles with the contact
+       * values @p contact, against the faces of the surface @p boundaries
+       * near @p search_box (call before initialize(); needs an obstacle,
+       * 2D and Q1).
+       */
+      void
+      enable_crushed_particles(const ParticleContactParameters    &contact,
+                               const std::set<types::boundary_id> &boundaries,
+                               const BoundingBox<dim>             &search_box);
+
       /** Override the time step of the next steps (0: computed). */
       void
       set_fixed_time_step(const double dt)
@@ -301,6 +320,18 @@ namespace rockcut
       void
       evaluate_forces(const bool update, const Tensor<1, dim> &motion);
 
+      /**
+       * The particles' forces at the current state (into force, their
+       * dissipative part into particle_dissipative, compressed); with
+       * @p update the step just taken adds its slip to the stick springs.
+       */
+      void
+      apply_particles(const bool update);
+
+      /** Make particles of the cells eroded since known_eroded. */
+      void
+      create_particles();
+
       /** The next step from the cells' limits; throws if unstable. */
       void
       choose_next_step();
@@ -315,11 +346,19 @@ namespace rockcut
       /** The obstacle's corners against the faces (2D Q1 only). */
       std::unique_ptr<CornerContact<dim>> corner;
       CornerTotals<dim>                   last_corner;
-      double                              interval_corner_depth = 0;
-      unsigned int                        interval_buried       = 0;
-      geometry::Obstacle<dim>            *obstacle;
-      const ObstacleMotion<dim>          *motion;
-      VectorType u, v, du, zero, force, mass, inverse_mass;
+      /** The failed cells' mass as discs (null unless enabled). */
+      std::unique_ptr<CrushedParticles<dim>> particles;
+      ParticleTotals<dim>                    last_particles;
+      unsigned int                           interval_through = 0;
+      /** The dissipative part of the particles' forces on the nodes. */
+      VectorType particle_dissipative;
+      /** The obstacle's velocity over the last step, m/s. */
+      Tensor<1, dim>             obstacle_velocity;
+      double                     interval_corner_depth = 0;
+      unsigned int               interval_buried       = 0;
+      geometry::Obstacle<dim>   *obstacle;
+      const ObstacleMotion<dim> *motion;
+      VectorType                 u, v, du, zero, force, mass, inverse_mass;
       /** The running mean of v over 'Local damping time' (owned dofs). */
       VectorType mean_velocity;
       /** The confining pressure's nodal forces (total-normal friction). */

@@ -67,13 +67,34 @@ namespace rockcut
        * face (CornerContact; 2D Q1 runs against a cutter with corners).
        */
       bool corner_contact = true;
+      /**
+       * Whether the cells that fail by a crack or by the mesh controls
+       * leave their mass behind as rigid discs of crushed rock
+       * (CrushedParticles; 2D Q1 runs against a cutter).
+       */
+      bool crushed_particles = false;
+      /**
+       * The normal dashpot of the crushed particles' contacts as a fraction
+       * of its critical value. Dimensionless, 0 to 1.
+       */
+      double particle_damping_ratio = 0.3;
+      /**
+       * The crushed particles' spring stiffness as a fraction of m/dt^2
+       * (twice that against the cutter). Dimensionless.
+       */
+      double particle_stiffness = 0.125;
+      /**
+       * The height above the original surface (y = 0) above which a crushed
+       * particle leaves as debris, m.
+       */
+      double particle_escape_height = 0;
 
       /**
        * The square of the stable step's factor for contact and local
        * damping, 1/(1 + beta) - f kappa/4, with @p springs = f the penalty
        * springs a node may carry in units of a node spring: 0 without
-       * contact, 1 with node springs, 1.5 with the corner springs too
-       * (doc/explicit.md).
+       * contact, 1 with node springs, 1.5 with the corner springs too, 0.5
+       * more with the crushed particles (doc/explicit.md).
        */
       double
       step_factor_squared(const double springs) const

@@ -64,6 +64,10 @@ namespace rockcut
       double corner_depth = 0;
       /** Steps of the interval with a corner inside a cell unseen. */
       unsigned int buried_corner_steps = 0;
+      /** Crushed particles alive at the record, and made so far. */
+      unsigned int particles = 0, particles_created = 0;
+      /** Face contacts with a particle through the face (interval max). */
+      unsigned int particles_through_faces = 0;
     };
 
     /**

@@ -179,8 +179,9 @@ namespace rockcut
       double h_min = 0;
       /**
        * Eroded-cell flags by active cell index, valid on locally owned and
-       * ghost cells. An eroded cell stays in the mesh but carries no
-       * stiffness, load or mass.
+       * ghost cells: 0 alive, 1 failed, 2 removed with a loose fragment.
+       * An eroded cell stays in the mesh but carries no stiffness, load or
+       * mass.
        */
       std::vector<char> eroded;
       /**

@@ -1,0 +1,612 @@
+#include <deal.II/base/mpi.h>
+
+#include <rockcut/explicit/crushed_particles.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace rockcut
+{
+  namespace explicit_dynamics
+  {
+    namespace
+    {
+      /** The 2D normal (-t_y, t_x) of @p t. */
+      template <int dim>
+      Tensor<1, dim>
+      rotated(const Tensor<1, dim> &t)
+      {
+        Tensor<1, dim> n;
+        n[0] = -t[1];
+        n[1] = t[0];
+        return n;
+      }
+
+      /** The values of a particle, for the exchange between ranks. */
+      constexpr unsigned int n_values = 6;
+    } // namespace
+
+    template <int dim>
+    CrushedParticles<dim>::CrushedParticles(
+      const solver::FEModel<dim>         &model,
+      const DofLayout<dim>               &layout,
+      const std::set<types::boundary_id> &boundaries,
+      const BoundingBox<dim>             &search_box,
+      const ParticleContactParameters    &parameters)
+      : model(model)
+      , layout(layout)
+      , surface(boundaries)
+      , search_box(search_box)
+      , parameters(parameters)
+    {
+      AssertThrow(dim == 2 && model.fe.degree == 1,
+                  ExcMessage("crushed particles need 2D Q1 cells"));
+      surface.set_eroded_flags(&model.eroded);
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::rebuild(const VectorType &mass)
+    {
+      faces.clear();
+      for (const auto &cell : model.dof_handler.active_cell_iterators())
+        {
+          if (cell->is_artificial() || surface.is_eroded(cell))
+            continue;
+          BoundingBox<dim> box = search_box;
+          box.extend(2 * cell->diameter());
+          if (!box.point_inside(cell->center()))
+            continue;
+          std::array<std::array<unsigned int, dim>, 4> dofs;
+          const std::vector<unsigned int> local = layout.local_indices(cell);
+          for (unsigned int i = 0; i < local.size(); ++i)
+            dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
+          for (const unsigned int f : cell->face_indices())
+            if (!surface.exposed_parts(cell, f).empty())
+              {
+                Face face;
+                face.cell_dofs = dofs;
+                for (unsigned int v = 0; v < 4; ++v)
+                  face.cell_vertices[v] = cell->vertex(v);
+                face.owned = cell->is_locally_owned();
+                for (unsigned int i = 0; i < 2; ++i)
+                  {
+                    const unsigned int v =
+                      GeometryInfo<dim>::face_to_cell_vertices(f, i);
+                    face.dofs[i]     = dofs[v];
+                    face.vertices[i] = cell->vertex(v);
+                    // Owned entries come first in the local numbering.
+                    face.vertex_owned[i] =
+                      dofs[v][0] < model.owned.n_elements();
+                    face.vertex_mass[i] = mass.local_element(dofs[v][0]);
+                  }
+                faces.push_back(face);
+              }
+        }
+    }
+
+    template <int dim>
+    typename CrushedParticles<dim>::FaceGeometry
+    CrushedParticles<dim>::geometry_of(const Face       &face,
+                                       const VectorType &u) const
+    {
+      FaceGeometry g;
+      g.a = current_position<dim>(face.vertices[0], face.dofs[0], u);
+      g.b = current_position<dim>(face.vertices[1], face.dofs[1], u);
+      Point<dim> centroid;
+      for (unsigned int v = 0; v < 4; ++v)
+        centroid +=
+          0.25 *
+          (current_position<dim>(face.cell_vertices[v], face.cell_dofs[v], u) -
+           Point<dim>());
+      g.normal            = rotated<dim>(g.b - g.a);
+      const double length = g.normal.norm();
+      if (length > 0)
+        g.normal /= length;
+      if ((0.5 * (g.a + g.b) - centroid) * g.normal < 0)
+        g.normal = -g.normal;
+      return g;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::create(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const double                                          mass,
+      const VectorType                                     &u,
+      const VectorType                                     &v,
+      const geometry::Obstacle<dim>                        &obstacle)
+    {
+      const std::vector<unsigned int> local = layout.local_indices(cell);
+      std::array<Point<dim>, 4>       x;
+      Particle                        p;
+      for (unsigned int n = 0; n < 4; ++n)
+        x[n] = cell->vertex(n);
+      for (unsigned int i = 0; i < local.size(); ++i)
+        {
+          const unsigned int n = layout.node_of_dof[i];
+          const unsigned int d = layout.component_of_dof[i];
+          x[n][d] += u.local_element(local[i]);
+          p.v[d] += 0.25 * v.local_element(local[i]);
+        }
+      for (unsigned int n = 0; n < 4; ++n)
+        p.x += 0.25 * (x[n] - Point<dim>());
+      // The largest disc about the centroid inside the cell: the smallest
+      // distance to the lines of its four edges (deal.II's face vertices).
+      double radius = std::numeric_limits<double>::max();
+      for (const unsigned int f : cell->face_indices())
+        {
+          const Point<dim> a =
+            x[GeometryInfo<dim>::face_to_cell_vertices(f, 0)];
+          const Point<dim> b =
+            x[GeometryInfo<dim>::face_to_cell_vertices(f, 1)];
+          const Tensor<1, dim> n      = rotated<dim>(b - a);
+          const double         length = n.norm();
+          if (!(length > 0))
+            return 0;
+          radius = std::min(radius, std::abs((p.x - a) * n) / length);
+        }
+      radius = std::min(radius, obstacle.signed_distance(p.x));
+      if (!(radius > 0) || !(mass > 0))
+        return 0;
+      p.mass   = mass;
+      p.radius = radius;
+      pending.push_back(p);
+      return 0.5 * mass * p.v.norm_square();
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::insert(const Particle &particle)
+    {
+      particles.push_back(particle);
+      particles.back().id = created++;
+    }
+
+    template <int dim>
+    unsigned int
+    CrushedParticles<dim>::add_created()
+    {
+      std::vector<double> local;
+      for (const Particle &p : pending)
+        local.insert(local.end(),
+                     {p.x[0], p.x[1], p.v[0], p.v[1], p.mass, p.radius});
+      pending.clear();
+      const std::vector<std::vector<double>> all =
+        Utilities::MPI::all_gather(model.comm, local);
+      unsigned int added = 0;
+      for (const std::vector<double> &values : all)
+        for (unsigned int k = 0; k + n_values <= values.size(); k += n_values)
+          {
+            Particle p;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                p.x[d] = values[k + d];
+                p.v[d] = values[k + 2 + d];
+              }
+            p.mass   = values[k + 4];
+            p.radius = values[k + 5];
+            p.id     = created + added;
+            particles.push_back(p);
+            ++added;
+          }
+      created += added;
+      return added;
+    }
+
+    template <int dim>
+    typename CrushedParticles<dim>::PairForce
+    CrushedParticles<dim>::pair_force(const double          delta,
+                                      const Tensor<1, dim> &n,
+                                      const Tensor<1, dim> &w,
+                                      const double          k,
+                                      const double          m_eff,
+                                      const double          mu,
+                                      const ContactKey     &key,
+                                      ParticleTotals<dim>  &totals)
+    {
+      PairForce    f;
+      const double spring = k * delta;
+      const double dashpot =
+        2 * parameters.damping_ratio * std::sqrt(k * m_eff);
+      const double normal = std::max(0.0, spring - dashpot * (w * n));
+      // The stick spring on the tangential slip since the contact began:
+      // the last one turned into the current tangent plane (its length
+      // kept), plus the slip of the step just taken.
+      Tensor<1, dim> xi;
+      const auto     old = history.find(key);
+      if (old != history.end())
+        {
+          const Tensor<1, dim> in_plane =
+            old->second.first - (old->second.first * n) * n;
+          const double length = in_plane.norm();
+          if (length > 0)
+            xi = (old->second.first.norm() / length) * in_plane;
+        }
+      const Tensor<1, dim> before = -k * xi;
+      xi += step * (w - (w * n) * n);
+      Tensor<1, dim> friction = -k * xi;
+      const double   trial    = friction.norm();
+      const double   limit    = mu * normal;
+      if (trial > limit)
+        {
+          // Slip: back to the cone. The dissipation is the work of the
+          // mean force of the step, (f_old + f_new)/2, on the slip
+          // (f_trial - f_new)/k: limit times the slip where it slides on.
+          const Tensor<1, dim> trial_force = friction;
+          friction *= limit / trial;
+          xi = -friction / k;
+          totals.slip_dissipation +=
+            0.5 * (before + friction) * (trial_force - friction) / k;
+        }
+      next_history[key] = {xi, k};
+      f.total           = normal * n + friction;
+      f.dissipative     = (normal - spring) * n;
+      f.spring_energy   = 0.5 * k * (delta * delta + xi.norm_square());
+      return f;
+    }
+
+    template <int dim>
+    Tensor<1, dim>
+    CrushedParticles<dim>::face_velocity(const Face       &face,
+                                         const double      s,
+                                         const VectorType &v) const
+    {
+      Tensor<1, dim> w;
+      for (unsigned int d = 0; d < dim; ++d)
+        w[d] = (1 - s) * v.local_element(face.dofs[0][d]) +
+               s * v.local_element(face.dofs[1][d]);
+      return w;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::face_mass(const Face &face) const
+    {
+      double m = std::numeric_limits<double>::max();
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          const double m_i = face.vertex_mass[i];
+          if (m_i > 0)
+            m = std::min(m, m_i);
+        }
+      return m < std::numeric_limits<double>::max() ? m : 0.0;
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::push_face(const Face      &face,
+                                     const double     s,
+                                     const PairForce &f,
+                                     VectorType      &force,
+                                     VectorType      &dissipative) const
+    {
+      std::array<double, 2 * dim>       total, part;
+      std::array<unsigned int, 2 * dim> dofs;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          // The reaction: minus the force on the particle.
+          total[d]       = -(1 - s) * f.total[d];
+          total[dim + d] = -s * f.total[d];
+          part[d]        = -(1 - s) * f.dissipative[d];
+          part[dim + d]  = -s * f.dissipative[d];
+          dofs[d]        = face.dofs[0][d];
+          dofs[dim + d]  = face.dofs[1][d];
+        }
+      layout.distribute(total.data(), dofs.data(), 2 * dim, force);
+      layout.distribute(part.data(), dofs.data(), 2 * dim, dissipative);
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::rock_contact(const Particle      &p,
+                                        const RockContact   &c,
+                                        const VectorType    &v,
+                                        const double         dt_k,
+                                        Particle            &on,
+                                        ParticleTotals<dim> &totals,
+                                        VectorType          &force,
+                                        VectorType          &dissipative)
+    {
+      const double    m   = std::min(p.mass, c.mass);
+      const double    k_n = parameters.stiffness * m / (dt_k * dt_k);
+      const PairForce f   = pair_force(p.radius - c.distance,
+                                     c.normal,
+                                     p.v - face_velocity(*c.face, c.s, v),
+                                     k_n,
+                                     p.mass * c.mass / (p.mass + c.mass),
+                                     parameters.rock_friction,
+                                     c.key,
+                                     totals);
+      on.force += f.total;
+      on.dissipative += f.dissipative;
+      totals.spring_energy += f.spring_energy;
+      push_face(*c.face, c.s, f, force, dissipative);
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::vertex_contacts(
+      const Particle                                           &p,
+      const std::vector<std::pair<unsigned int, unsigned int>> &points,
+      const std::vector<unsigned int>                          &covered,
+      const VectorType                                         &u,
+      const VectorType                                         &v,
+      const double                                              dt_k,
+      Particle                                                 &on,
+      ParticleTotals<dim>                                      &totals,
+      VectorType                                               &force,
+      VectorType                                               &dissipative)
+    {
+      std::vector<unsigned int> done;
+      for (const auto &[k, end] : points)
+        {
+          const Face        &face = faces[k];
+          const unsigned int dof  = face.dofs[end][0];
+          if (std::find(covered.begin(), covered.end(), dof) != covered.end() ||
+              std::find(done.begin(), done.end(), dof) != done.end())
+            continue;
+          done.push_back(dof);
+          const Point<dim> q =
+            current_position<dim>(face.vertices[end], face.dofs[end], u);
+          const double distance = p.x.distance(q);
+          // A hanging vertex has no mass of its own (its force goes to the
+          // vertices it hangs on): the face's decides. Skipping it would
+          // let a disc reach the vertex unseen and meet the face's inside
+          // at a finite overlap.
+          const double m_vertex =
+            face.vertex_mass[end] > 0 ? face.vertex_mass[end] : face_mass(face);
+          if (!(distance > 0) || !(m_vertex > 0))
+            continue;
+          const RockContact c{&face,
+                              double(end),
+                              distance,
+                              (p.x - q) / distance,
+                              m_vertex,
+                              ContactKey{2, p.id, dof}};
+          rock_contact(p, c, v, dt_k, on, totals, force, dissipative);
+        }
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::face_contacts(const unsigned int   i,
+                                         const VectorType    &u,
+                                         const VectorType    &v,
+                                         const double         dt_k,
+                                         Particle            &on,
+                                         ParticleTotals<dim> &totals,
+                                         VectorType          &force,
+                                         VectorType          &dissipative)
+    {
+      const Particle &p = particles[i];
+      // Vertices touched inside one of their faces, and point contacts.
+      std::vector<unsigned int>                          covered;
+      std::vector<std::pair<unsigned int, unsigned int>> points;
+      for (unsigned int k = 0; k < faces.size(); ++k)
+        {
+          const Face          &face = faces[k];
+          const FaceGeometry   g    = geometry_of(face, u);
+          const Tensor<1, dim> edge = g.b - g.a;
+          const double         l2   = edge.norm_square();
+          if (!(l2 > 0))
+            continue;
+          const double s = (p.x - g.a) * edge / l2;
+          if (s <= 0 || s >= 1)
+            {
+              const unsigned int end = s <= 0 ? 0 : 1;
+              if (face.vertex_owned[end] &&
+                  p.x.distance(end == 0 ? g.a : g.b) < p.radius)
+                points.emplace_back(k, end);
+              continue;
+            }
+          // The distance to the face, unsigned: it is continuous as the
+          // disc passes from a face to a vertex and back; a centre on the
+          // face's inner side (through the face) is counted.
+          const double signed_distance = (p.x - g.a) * g.normal;
+          const double distance        = std::abs(signed_distance);
+          if (!(distance < p.radius))
+            continue;
+          covered.push_back(face.dofs[0][0]);
+          covered.push_back(face.dofs[1][0]);
+          RockContact c{&face,
+                        s,
+                        distance,
+                        signed_distance < 0 ? Tensor<1, dim>(-g.normal) :
+                                              g.normal,
+                        face_mass(face),
+                        ContactKey{1,
+                                   p.id,
+                                   (std::uint64_t(face.dofs[0][0]) << 32) |
+                                     face.dofs[1][0]}};
+          if (!face.owned || !(c.mass > 0))
+            continue;
+          totals.n_through_faces += signed_distance < 0 ? 1 : 0;
+          rock_contact(p, c, v, dt_k, on, totals, force, dissipative);
+        }
+      vertex_contacts(
+        p, points, covered, u, v, dt_k, on, totals, force, dissipative);
+    }
+
+    template <int dim>
+    void
+    CrushedParticles<dim>::cutter_and_pair_contacts(
+      const geometry::Obstacle<dim> &obstacle,
+      const Tensor<1, dim>          &cutter_velocity,
+      const double                   dt_k,
+      std::vector<Particle>         &on,
+      ParticleTotals<dim>           &totals)
+    {
+      const double k_factor = parameters.stiffness / (dt_k * dt_k);
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        {
+          const Particle                        &p   = particles[i];
+          const geometry::SurfaceProjection<dim> hit = obstacle.project(p.x);
+          const double delta = p.radius - hit.signed_distance;
+          if (!(delta > 0))
+            continue;
+          const PairForce f = pair_force(delta,
+                                         hit.normal,
+                                         p.v - cutter_velocity,
+                                         2 * k_factor * p.mass,
+                                         p.mass,
+                                         parameters.cutter_friction,
+                                         ContactKey{0, p.id, 0},
+                                         totals);
+          on[i].force += f.total;
+          on[i].dissipative += f.dissipative;
+          totals.cutter_force += f.total;
+          totals.cutter_dissipative_force += f.dissipative;
+          totals.spring_energy += f.spring_energy;
+          ++totals.n_cutter_contacts;
+        }
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        for (unsigned int j = i + 1; j < particles.size(); ++j)
+          {
+            const Particle      &a = particles[i], &b = particles[j];
+            const Tensor<1, dim> d     = a.x - b.x;
+            const double         reach = a.radius + b.radius;
+            if (std::abs(d[0]) >= reach || std::abs(d[1]) >= reach)
+              continue;
+            const double distance = d.norm();
+            if (!(distance < reach) || !(distance > 0))
+              continue;
+            const double    m = std::min(a.mass, b.mass);
+            const PairForce f = pair_force(reach - distance,
+                                           d / distance,
+                                           a.v - b.v,
+                                           k_factor * m,
+                                           a.mass * b.mass / (a.mass + b.mass),
+                                           parameters.rock_friction,
+                                           ContactKey{3, a.id, b.id},
+                                           totals);
+            on[i].force += f.total;
+            on[i].dissipative += f.dissipative;
+            on[j].force -= f.total;
+            on[j].dissipative -= f.dissipative;
+            totals.spring_energy += f.spring_energy;
+          }
+    }
+
+    template <int dim>
+    ParticleTotals<dim>
+    CrushedParticles<dim>::apply(const VectorType              &u,
+                                 const VectorType              &v,
+                                 const geometry::Obstacle<dim> &obstacle,
+                                 const Tensor<1, dim>          &cutter_velocity,
+                                 const double                   dt_k,
+                                 const double                   dt,
+                                 VectorType                    &force,
+                                 VectorType                    &dissipative)
+    {
+      ParticleTotals<dim>   totals;
+      std::vector<Particle> on(particles.size());
+      step = dt;
+      next_history.clear();
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        face_contacts(i, u, v, dt_k, on[i], totals, force, dissipative);
+      if (Utilities::MPI::this_mpi_process(model.comm) == 0)
+        cutter_and_pair_contacts(obstacle, cutter_velocity, dt_k, on, totals);
+      // Every rank gets the same sums: the particles stay identical.
+      std::vector<double> local(2 * dim * particles.size());
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            local[2 * dim * i + d]       = on[i].force[d];
+            local[2 * dim * i + dim + d] = on[i].dissipative[d];
+          }
+      std::vector<double> global(local.size());
+      Utilities::MPI::sum(local, model.comm, global);
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            particles[i].force[d]       = global[2 * dim * i + d];
+            particles[i].dissipative[d] = global[2 * dim * i + dim + d];
+          }
+      // A stick spring whose contact has ended has dissipated its energy
+      // (after a step; a re-evaluation's losses are the caller's).
+      if (dt > 0)
+        for (const auto &[key, spring] : history)
+          if (next_history.find(key) == next_history.end())
+            totals.slip_dissipation +=
+              0.5 * spring.second * spring.first.norm_square();
+      history.swap(next_history);
+      return totals;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::advance(const double dt_mean, const double dt)
+    {
+      double work = 0;
+      for (Particle &p : particles)
+        {
+          const Tensor<1, dim> v_old = p.v;
+          p.v += (dt_mean / p.mass) * p.force;
+          work += p.dissipative * (0.5 * (v_old + p.v)) * dt_mean;
+          p.x += dt * p.v;
+        }
+      return work;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::kinetic_energy(const double dt_mean) const
+    {
+      double energy = 0;
+      for (const Particle &p : particles)
+        energy += 0.5 * p.mass * (p.v * (p.v + (dt_mean / p.mass) * p.force));
+      return energy;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::remove_loose(const VectorType              &u,
+                                        const geometry::Obstacle<dim> &obstacle)
+    {
+      // A particle is held if something lies within its radius of its
+      // surface: a face of any rank, the cutter or another particle.
+      std::vector<unsigned int> held(particles.size(), 0);
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        {
+          const Particle &p = particles[i];
+          for (unsigned int k = 0; k < faces.size() && !held[i]; ++k)
+            {
+              const FaceGeometry   g    = geometry_of(faces[k], u);
+              const Tensor<1, dim> edge = g.b - g.a;
+              const double         l2   = edge.norm_square();
+              const double         s =
+                l2 > 0 ? std::clamp((p.x - g.a) * edge / l2, 0.0, 1.0) : 0.0;
+              held[i] = p.x.distance(g.a + s * edge) < 2 * p.radius;
+            }
+        }
+      std::vector<unsigned int> any(held.size());
+      Utilities::MPI::max(held, model.comm, any);
+      BoundingBox<dim> box = search_box;
+      box.extend(0.05 * search_box.side_length(0));
+      double                removed = 0;
+      std::vector<Particle> kept;
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        {
+          const Particle &p = particles[i];
+          bool            near =
+            any[i] != 0 || obstacle.signed_distance(p.x) < 2 * p.radius;
+          for (unsigned int j = 0; j < particles.size() && !near; ++j)
+            near = j != i && p.x.distance(particles[j].x) <
+                               2 * p.radius + particles[j].radius;
+          if (near && box.point_inside(p.x) &&
+              !(p.x[1] > parameters.escape_height))
+            kept.push_back(p);
+          else
+            removed += 0.5 * p.mass * p.v.norm_square();
+        }
+      particles.swap(kept);
+      return removed;
+    }
+
+    template class CrushedParticles<2>;
+    template class CrushedParticles<3>;
+  } // namespace explicit_dynamics
+} // namespace rockcut
