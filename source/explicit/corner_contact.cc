@@ -77,18 +77,6 @@ namespace rockcut
     }
 
     template <int dim>
-    std::array<std::array<unsigned int, dim>, 4>
-    CornerContact<dim>::vertex_dofs(
-      const typename DoFHandler<dim>::active_cell_iterator &cell) const
-    {
-      std::array<std::array<unsigned int, dim>, 4> dofs;
-      const std::vector<unsigned int> local = layout.local_indices(cell);
-      for (unsigned int i = 0; i < local.size(); ++i)
-        dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
-      return dofs;
-    }
-
-    template <int dim>
     void
     CornerContact<dim>::rebuild()
     {
@@ -102,7 +90,7 @@ namespace rockcut
           box.extend(2 * cell->diameter());
           if (!box.point_inside(cell->center()))
             continue;
-          const auto dofs = vertex_dofs(cell);
+          const auto dofs = quadrilateral_vertex_dofs(layout, cell);
           if (cell->is_locally_owned())
             {
               Cell entry;

@@ -59,10 +59,7 @@ namespace rockcut
           box.extend(2 * cell->diameter());
           if (!box.point_inside(cell->center()))
             continue;
-          std::array<std::array<unsigned int, dim>, 4> dofs;
-          const std::vector<unsigned int> local = layout.local_indices(cell);
-          for (unsigned int i = 0; i < local.size(); ++i)
-            dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
+          const auto dofs = quadrilateral_vertex_dofs(layout, cell);
           for (const unsigned int f : cell->face_indices())
             if (!surface.exposed_parts(cell, f).empty())
               {
@@ -111,6 +108,15 @@ namespace rockcut
     }
 
     template <int dim>
+    void
+    CrushedParticles<dim>::update_face_geometry(const VectorType &u)
+    {
+      face_geometry.resize(faces.size());
+      for (unsigned int k = 0; k < faces.size(); ++k)
+        face_geometry[k] = geometry_of(faces[k], u);
+    }
+
+    template <int dim>
     double
     CrushedParticles<dim>::create(
       const typename DoFHandler<dim>::active_cell_iterator &cell,
@@ -119,20 +125,16 @@ namespace rockcut
       const VectorType                                     &v,
       const geometry::Obstacle<dim>                        &obstacle)
     {
-      const std::vector<unsigned int> local = layout.local_indices(cell);
-      std::array<Point<dim>, 4>       x;
-      Particle                        p;
+      const auto                dofs = quadrilateral_vertex_dofs(layout, cell);
+      std::array<Point<dim>, 4> x;
+      Particle                  p;
       for (unsigned int n = 0; n < 4; ++n)
-        x[n] = cell->vertex(n);
-      for (unsigned int i = 0; i < local.size(); ++i)
         {
-          const unsigned int n = layout.node_of_dof[i];
-          const unsigned int d = layout.component_of_dof[i];
-          x[n][d] += u.local_element(local[i]);
-          p.v[d] += 0.25 * v.local_element(local[i]);
+          x[n] = current_position<dim>(cell->vertex(n), dofs[n], u);
+          p.x += 0.25 * (x[n] - Point<dim>());
+          for (unsigned int d = 0; d < dim; ++d)
+            p.v[d] += 0.25 * v.local_element(dofs[n][d]);
         }
-      for (unsigned int n = 0; n < 4; ++n)
-        p.x += 0.25 * (x[n] - Point<dim>());
       // The largest disc about the centroid inside the cell: the smallest
       // distance to the lines of its four edges (deal.II's face vertices).
       double radius = std::numeric_limits<double>::max();
@@ -388,7 +390,7 @@ namespace rockcut
       for (unsigned int k = 0; k < faces.size(); ++k)
         {
           const Face          &face = faces[k];
-          const FaceGeometry   g    = geometry_of(face, u);
+          const FaceGeometry  &g    = face_geometry[k];
           const Tensor<1, dim> edge = g.b - g.a;
           const double         l2   = edge.norm_square();
           if (!(l2 > 0))
@@ -505,6 +507,7 @@ namespace rockcut
       std::vector<Particle> on(particles.size());
       step = dt;
       next_history.clear();
+      update_face_geometry(u);
       for (unsigned int i = 0; i < particles.size(); ++i)
         face_contacts(i, u, v, dt_k, on[i], totals, force, dissipative);
       if (Utilities::MPI::this_mpi_process(model.comm) == 0)
@@ -569,12 +572,13 @@ namespace rockcut
       // A particle is held if something lies within its radius of its
       // surface: a face of any rank, the cutter or another particle.
       std::vector<unsigned int> held(particles.size(), 0);
+      update_face_geometry(u);
       for (unsigned int i = 0; i < particles.size(); ++i)
         {
           const Particle &p = particles[i];
           for (unsigned int k = 0; k < faces.size() && !held[i]; ++k)
             {
-              const FaceGeometry   g    = geometry_of(faces[k], u);
+              const FaceGeometry  &g    = face_geometry[k];
               const Tensor<1, dim> edge = g.b - g.a;
               const double         l2   = edge.norm_square();
               const double         s =

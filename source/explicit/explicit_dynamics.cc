@@ -104,8 +104,8 @@ namespace rockcut
       // and beta < 1 keep it real).
       // The corner springs add half a node spring where they act on
       // nodes that are in contact themselves.
-      // The particles' springs add a quarter node spring per grain; a
-      // node carries up to two of them.
+      // The particles' springs add an eighth of a node spring per grain;
+      // a node carries up to four of them.
       const double springs = (!penalty                            ? 0.0 :
                               corner && parameters.corner_contact ? 1.5 :
                                                                     1.0) +
@@ -172,7 +172,8 @@ namespace rockcut
     void
     ExplicitDynamics<dim>::update_velocity(const double dt_mean)
     {
-      double work = 0, drift = 0, particle_work = 0;
+      double     work = 0, drift = 0, particle_work = 0;
+      const bool with_particles = particles != nullptr;
       // The running mean follows v with the exact decay of a step.
       const double follow =
         1 - std::exp(-dt_mean / parameters.local_damping_time);
@@ -196,8 +197,9 @@ namespace rockcut
           work += damping_force * 0.5 * (v_old + v_new) * dt_mean;
           // The particles' dashpots and friction on the node: their work
           // is dissipated (booked with friction).
-          particle_work += particle_dissipative.local_element(i) * 0.5 *
-                           (v_old + v_new) * dt_mean;
+          if (with_particles)
+            particle_work += particle_dissipative.local_element(i) * 0.5 *
+                             (v_old + v_new) * dt_mean;
           drift += damping_force * v_mean * dt_mean;
           v_mean += follow * (v_new - v_mean);
           v.local_element(i) = v_new;
@@ -271,16 +273,12 @@ namespace rockcut
       else
         energy.pressure_work +=
           pressure_load.apply(u, increment, factor, force);
-      // The corner springs' stiffness follows the target step, which the
-      // step never exceeds, rather than the step's fluctuations.
       if (corner)
         last_corner =
           corner->apply(u,
                         obstacle->translation(),
                         mass,
-                        parameters.target_time_step > 0 ?
-                          parameters.target_time_step :
-                          last_step,
+                        spring_time_step(),
                         !parameters.corner_contact || !(last_step > 0),
                         force);
       if (update && last_step > 0)
@@ -339,23 +337,38 @@ namespace rockcut
     }
 
     template <int dim>
+    double
+    ExplicitDynamics<dim>::spring_time_step() const
+    {
+      // The target step, which the step never exceeds, rather than the
+      // step's fluctuations; without mass scaling the last step (the next
+      // one before the first).
+      return parameters.target_time_step > 0 ? parameters.target_time_step :
+             last_step > 0                   ? last_step :
+                                               next_step;
+    }
+
+    template <int dim>
+    double
+    ExplicitDynamics<dim>::spring_energy() const
+    {
+      return (penalty ? penalty->spring_energy() : 0.0) +
+             last_corner.spring_energy + last_particles.spring_energy;
+    }
+
+    template <int dim>
     void
     ExplicitDynamics<dim>::apply_particles(const bool update)
     {
       particle_dissipative = 0;
-      // The springs' stiffness follows the target step, as the corners'.
-      const double dt_k = parameters.target_time_step > 0 ?
-                            parameters.target_time_step :
-                            (last_step > 0 ? last_step : next_step);
-      last_particles    = particles->apply(
-        u,
-        v,
-        *obstacle,
-        obstacle_velocity,
-        dt_k,
-        update ? last_step : 0.0,
-        force,
-        particle_dissipative);
+      last_particles       = particles->apply(u,
+                                        v,
+                                        *obstacle,
+                                        obstacle_velocity,
+                                        spring_time_step(),
+                                        update ? last_step : 0.0,
+                                        force,
+                                        particle_dissipative);
       particle_dissipative.compress(VectorOperation::add);
     }
 
@@ -506,9 +519,7 @@ namespace rockcut
       pressure_load.rebuild();
       // The penalty springs of nodes the removal takes out of contact (or
       // whose stiffness falls with their mass) go with the removed cells.
-      const double springs = (penalty ? penalty->spring_energy() : 0.0) +
-                             last_corner.spring_energy +
-                             last_particles.spring_energy;
+      const double springs = spring_energy();
       if (penalty)
         penalty->rebuild();
       if (corner)
@@ -517,9 +528,7 @@ namespace rockcut
         particles->rebuild(mass);
       evaluate_forces(false, Tensor<1, dim>());
       if (penalty)
-        energy.removed_springs += springs - penalty->spring_energy() -
-                                  last_corner.spring_energy -
-                                  last_particles.spring_energy;
+        energy.removed_springs += springs - spring_energy();
     }
 
     template <int dim>
@@ -586,9 +595,7 @@ namespace rockcut
       for (unsigned int c = 0; c < layout.cells().size(); ++c)
         if (!model.is_eroded(layout.cells()[c]))
           local.elastic += internal.elastic_energy(c, u);
-      local.contact_springs = (penalty ? penalty->spring_energy() : 0.0) +
-                              last_corner.spring_energy +
-                              last_particles.spring_energy;
+      local.contact_springs = spring_energy();
       if (particles && Utilities::MPI::this_mpi_process(model.comm) == 0)
         local.kinetic += particles->kinetic_energy(dt_mean);
       return local.sum(model.comm);

@@ -176,11 +176,6 @@ namespace rockcut
         Point<dim> point;
       };
 
-      /** The vertex dofs of a local cell, [vertex][component]. */
-      std::array<std::array<unsigned int, dim>, 4>
-      vertex_dofs(
-        const typename DoFHandler<dim>::active_cell_iterator &cell) const;
-
       /** The exposed face nearest to @p p. */
       SurfacePoint
       nearest_face(const Point<dim> &p, const VectorType &u) const;

@@ -307,6 +307,13 @@ namespace rockcut
                  const ContactKey     &key,
                  ParticleTotals<dim>  &totals);
 
+      /**
+       * The current geometry of every face at the displacement @p u, once
+       * per evaluation (face_geometry), for all particles.
+       */
+      void
+      update_face_geometry(const VectorType &u);
+
       /** The current geometry of @p face. */
       FaceGeometry
       geometry_of(const Face &face, const VectorType &u) const;
@@ -404,7 +411,9 @@ namespace rockcut
       BoundingBox<dim>              search_box;
       ParticleContactParameters     parameters;
       std::vector<Face>             faces;
-      std::vector<Particle>         particles;
+      /** The faces' current geometry (update_face_geometry()). */
+      std::vector<FaceGeometry> face_geometry;
+      std::vector<Particle>     particles;
       /**
        * This rank's stick springs (slip xi and stiffness k) by contact,
        * and those of the evaluation under way.

@@ -143,6 +143,23 @@ namespace rockcut
       /** Per local entry (owned, then ghosts): whether it is supported. */
       std::vector<char> supported_mask;
     };
+
+    /**
+     * The local dof indices of the four vertices of a local 2D Q1 @p cell
+     * of @p layout, [vertex][component].
+     */
+    template <int dim>
+    inline std::array<std::array<unsigned int, dim>, 4>
+    quadrilateral_vertex_dofs(
+      const DofLayout<dim>                                 &layout,
+      const typename DoFHandler<dim>::active_cell_iterator &cell)
+    {
+      std::array<std::array<unsigned int, dim>, 4> dofs;
+      const std::vector<unsigned int> local = layout.local_indices(cell);
+      for (unsigned int i = 0; i < local.size(); ++i)
+        dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
+      return dofs;
+    }
   } // namespace explicit_dynamics
 } // namespace rockcut
 

@@ -328,6 +328,17 @@ namespace rockcut
       void
       apply_particles(const bool update);
 
+      /**
+       * The step that sets the corner and particle springs' stiffness, s:
+       * the mass scaling's target, else the last step.
+       */
+      double
+      spring_time_step() const;
+
+      /** The energy of this rank's penalty, corner and particle springs. */
+      double
+      spring_energy() const;
+
       /** Make particles of the cells eroded since known_eroded. */
       void
       create_particles();
