@@ -460,6 +460,8 @@ namespace rockcut
           on[i].force += f.total;
           on[i].dissipative += f.dissipative;
           totals.cutter_force += f.total;
+          if (part_sorter != nullptr)
+            totals.cutter_parts.add(part_sorter->part(hit.normal), f.total);
           totals.cutter_dissipative_force += f.dissipative;
           totals.spring_energy += f.spring_energy;
           ++totals.n_cutter_contacts;

@@ -90,6 +90,7 @@ namespace rockcut
                   ExcMessage("crushed particles need an obstacle"));
       particles = std::make_unique<CrushedParticles<dim>>(
         model, layout, boundaries, search_box, contact);
+      particles->set_part_sorter(part_sorter.get());
     }
 
     template <int dim>
@@ -139,6 +140,7 @@ namespace rockcut
       energy         = EnergyBalance();
       contact_force  = last_contact.force;
       interval_force = Tensor<1, dim>();
+      interval_parts = CutterPartForces<dim>();
       interval_contact.clear();
       interval_penetration = 0;
       interval_load        = 0;
@@ -327,6 +329,10 @@ namespace rockcut
           energy.cutter_work +=
             0.5 * (contact_force + last_contact.force) * motion_step;
           interval_force += last_contact.force;
+          interval_parts += last_contact.parts;
+          interval_parts += last_particles.cutter_parts;
+          interval_parts.add(static_cast<unsigned int>(CutterPart::corner),
+                             last_corner.force);
           if (motion != nullptr)
             interval_load += motion->load_parameter(current_time);
           interval_contact.push_back(last_contact.n_contact > 0 ? 1 : 0);
@@ -532,6 +538,17 @@ namespace rockcut
     }
 
     template <int dim>
+    void
+    ExplicitDynamics<dim>::set_cutter_parts(const CutterPartSorter<dim> &sorter)
+    {
+      part_sorter = std::make_unique<CutterPartSorter<dim>>(sorter);
+      if (penalty)
+        penalty->set_part_sorter(part_sorter.get());
+      if (particles)
+        particles->set_part_sorter(part_sorter.get());
+    }
+
+    template <int dim>
     IntervalSummary<dim>
     ExplicitDynamics<dim>::interval_summary()
     {
@@ -547,6 +564,9 @@ namespace rockcut
         summary.contact_steps += flag;
       summary.mean_force = Utilities::MPI::sum(interval_force, comm) /
                            double(std::max(summary.steps, 1u));
+      summary.mean_parts = interval_parts.sum(comm);
+      summary.mean_parts *= 1.0 / double(std::max(summary.steps, 1u));
+      interval_parts        = CutterPartForces<dim>();
       summary.contact_nodes = Utilities::MPI::sum(last_contact.n_contact, comm);
       summary.stick_nodes   = Utilities::MPI::sum(last_contact.n_stick, comm);
       summary.max_penetration = Utilities::MPI::max(interval_penetration, comm);

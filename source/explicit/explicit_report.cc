@@ -124,6 +124,67 @@ namespace rockcut
         f.contact_duty = steps > 0 ? double(contact) / steps : 0;
         return f;
       }
+
+      /**
+       * The steady window's force by cutter part (means over the cut
+       * distance by the trapezoidal rule, as the cut's forces are):
+       * each part's cutting and normal force, its share of the cutting
+       * force, and the face's and the chamfer's interface angles
+       * (interface_angle()) next to the friction angle atan(mu).
+       */
+      void
+      add_part_metrics(const RunParameters               &p,
+                       const std::vector<ExplicitRecord> &records,
+                       solver::RunResult                 &result)
+      {
+        if (records.back().parts.empty())
+          return;
+        std::vector<PartForce>          mean(n_cutter_parts);
+        double                          steps  = 0;
+        const std::vector<unsigned int> window = window_records(result);
+        for (unsigned int j = 0; j < window.size(); ++j)
+          for (unsigned int i = 0; i < n_cutter_parts; ++i)
+            {
+              const auto distance = [&](const unsigned int m) {
+                return result.steps[window[m]].cut_distance;
+              };
+              const double w =
+                window.size() == 1 ?
+                  1.0 :
+                  0.5 * (distance(
+                           std::min<unsigned int>(j + 1, window.size() - 1)) -
+                         distance(j > 0 ? j - 1 : 0));
+              const PartForce f = records[window[j]].parts[i];
+              mean[i].cutting += w * f.cutting;
+              mean[i].normal += w * f.normal;
+              mean[i].pressing += w * f.pressing;
+              mean[i].sliding += w * f.sliding;
+              steps += i == 0 ? w : 0;
+            }
+        double total = 0;
+        for (const PartForce &f : mean)
+          total += f.cutting;
+        for (unsigned int i = 0; i < n_cutter_parts; ++i)
+          {
+            const std::string name = "cutter_" + cutter_part_name(i);
+            const double      s    = steps > 0 ? 1 / steps : 0;
+            result.metrics.emplace_back(name + "_cutting_force_N",
+                                        s * mean[i].cutting);
+            result.metrics.emplace_back(name + "_normal_force_N",
+                                        s * mean[i].normal);
+            result.metrics.emplace_back(name + "_cutting_share",
+                                        total != 0 ? mean[i].cutting / total :
+                                                     0.0);
+            if (i < 2 && (i == 0 || p.cutter.chamfer_size > 0))
+              result.metrics.emplace_back(name + "_interface_angle_deg",
+                                          std::atan2(mean[i].sliding,
+                                                     mean[i].pressing) *
+                                            180 / M_PI);
+          }
+        result.metrics.emplace_back("interface_friction_angle_deg",
+                                    std::atan(p.contact.friction_coefficient) *
+                                      180 / M_PI);
+      }
     } // namespace
 
     void
@@ -185,6 +246,7 @@ namespace rockcut
           result.metrics.emplace_back("particle_face_crossings_max",
                                       double(through));
         }
+      add_part_metrics(p, records, result);
       result.checks.push_back(
         {"quasi-static: kinetic / internal energy over the steady window",
          window.kinetic_ratio,
@@ -226,6 +288,25 @@ namespace rockcut
             << "smallest " << metric(result, "time_step_smallest_s")
             << " s, added mass " << metric(result, "added_mass_percent") << " %"
             << std::endl;
+      if (!p.output.test_output &&
+          std::isfinite(metric(result, "cutter_face_cutting_share")))
+        {
+          out << "cutter parts (share of Fc, interface angle):";
+          for (unsigned int i = 0; i < n_cutter_parts; ++i)
+            {
+              const std::string name = "cutter_" + cutter_part_name(i);
+              out << (i > 0 ? "," : "") << " " << cutter_part_name(i) << " "
+                  << rounded(100 * metric(result, name + "_cutting_share"))
+                  << " %";
+              const double angle =
+                metric(result, name + "_interface_angle_deg");
+              if (std::isfinite(angle))
+                out << " " << rounded(angle) << " deg";
+            }
+          out << "; friction angle "
+              << rounded(metric(result, "interface_friction_angle_deg"))
+              << " deg" << std::endl;
+        }
     }
 
     template void

@@ -2,6 +2,7 @@
 
 #include <rockcut/explicit/explicit_report.h>
 #include <rockcut/explicit/explicit_run.h>
+#include <rockcut/geometry/pdc_cutter.h>
 #include <rockcut/geometry/refinement_zones.h>
 #include <rockcut/material/rock_material.h>
 #include <rockcut/postprocess/output_directory.h>
@@ -70,6 +71,12 @@ namespace rockcut
     {
       dynamics.set_friction_on_total_normal_stress(
         p.contact.friction_on_total_normal_stress);
+      if (const auto *cutter =
+            dynamic_cast<const geometry::PDCCutter<dim> *>(obstacle.get()))
+        dynamics.set_cutter_parts(CutterPartSorter<dim>(
+          cutter->axis(),
+          cutter->face_up(),
+          p.cutter.chamfer_size > 0 ? p.cutter.chamfer_angle : 0.0));
       if (p.explicit_solver.crushed_particles)
         {
           // Crushed rock slides on crushed rock and on the rock at the
@@ -274,6 +281,17 @@ namespace rockcut
       x.particles               = interval.particles;
       x.particles_created       = interval.particles_created;
       x.particles_through_faces = interval.particles_through_faces;
+      if (const CutterPartSorter<dim> *sorter = c.dynamics.cutter_parts())
+        for (unsigned int k = 0; k < n_cutter_parts; ++k)
+          {
+            const Tensor<1, dim>        &on_rock = interval.mean_parts.force[k];
+            const solver::ObstacleForces part =
+              solver::force_components(on_rock, c.path, parameters);
+            x.parts.push_back({part.cutting,
+                               part.normal,
+                               width * (on_rock * sorter->nominal_normal(k)),
+                               -width * (on_rock * sorter->up_tangent(k))});
+          }
       records.push_back(x);
       if (forces_file)
         forces_file->write(r);

@@ -81,7 +81,7 @@ namespace rockcut
       const Tensor<1, dim> trial = previous - n.stiffness * tangential_slip;
       const double         limit = mu * normal_force;
       const double         trial_size = trial.norm();
-      n.stick = trial_size <= limit;
+      n.stick                         = trial_size <= limit;
       if (n.stick)
         {
           n.tangential_force = trial;
@@ -150,6 +150,8 @@ namespace rockcut
           for (unsigned int d = 0; d < dim; ++d)
             force.local_element(n.local_dofs[d]) += n.force[d];
           totals.force += n.force;
+          if (part_sorter != nullptr)
+            totals.parts.add(part_sorter->part(n.point.normal), n.force);
           ++totals.n_contact;
           totals.n_stick += n.stick;
           totals.max_penetration =

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/bounding_box.h>
 
+#include <rockcut/explicit/cutter_parts.h>
 #include <rockcut/explicit/dof_layout.h>
 #include <rockcut/geometry/exposed_surface.h>
 #include <rockcut/geometry/obstacle.h>
@@ -50,6 +51,8 @@ namespace rockcut
       Tensor<1, dim> cutter_force;
       /** Its dissipative part (dashpot and friction). */
       Tensor<1, dim> cutter_dissipative_force;
+      /** The cutter's force split by cutter part (with a part sorter). */
+      CutterPartForces<dim> cutter_parts;
       /** Particles touching the cutter. */
       unsigned int n_cutter_contacts = 0;
       /**
@@ -240,6 +243,15 @@ namespace rockcut
         return particles;
       }
 
+      /**
+       * Split the cutter's force by cutter part with @p sorter (kept by
+       * the caller; null: no split).
+       */
+      void
+      set_part_sorter(const CutterPartSorter<dim> *sorter)
+      {
+        part_sorter = sorter;
+      }
       /** The particles made so far. */
       unsigned int
       n_created() const
@@ -418,6 +430,7 @@ namespace rockcut
        * This rank's stick springs (slip xi and stiffness k) by contact,
        * and those of the evaluation under way.
        */
+      const CutterPartSorter<dim> *part_sorter = nullptr;
       std::map<ContactKey, std::pair<Tensor<1, dim>, double>> history,
         next_history;
       /** The step whose slip the evaluation under way adds, s. */

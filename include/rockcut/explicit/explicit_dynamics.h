@@ -48,6 +48,11 @@ namespace rockcut
        * ranks; N/m in 2D).
        */
       Tensor<1, dim> mean_force;
+      /**
+       * Its split by cutter part (zero without set_cutter_parts(); all
+       * ranks; N/m in 2D).
+       */
+      CutterPartForces<dim> mean_parts;
       /** Steps of the interval in which some node was in contact. */
       unsigned int contact_steps = 0;
       /** Nodes in contact at the last step. */
@@ -281,6 +286,20 @@ namespace rockcut
                                const std::set<types::boundary_id> &boundaries,
                                const BoundingBox<dim>             &search_box);
 
+      /**
+       * Split the obstacle's force by the parts of the cutter @p sorter
+       * tells (IntervalSummary::mean_parts).
+       */
+      void
+      set_cutter_parts(const CutterPartSorter<dim> &sorter);
+
+      /** The cutter's part sorter (null without set_cutter_parts()). */
+      const CutterPartSorter<dim> *
+      cutter_parts() const
+      {
+        return part_sorter.get();
+      }
+
       /** Override the time step of the next steps (0: computed). */
       void
       set_fixed_time_step(const double dt)
@@ -359,6 +378,9 @@ namespace rockcut
       CornerTotals<dim>                   last_corner;
       /** The failed cells' mass as discs (null unless enabled). */
       std::unique_ptr<CrushedParticles<dim>> particles;
+      /** The cutter's parts (null: no split), and the interval's sums. */
+      std::unique_ptr<CutterPartSorter<dim>> part_sorter;
+      CutterPartForces<dim>                  interval_parts;
       ParticleTotals<dim>                    last_particles;
       unsigned int                           interval_through = 0;
       /** The dissipative part of the particles' forces on the nodes. */

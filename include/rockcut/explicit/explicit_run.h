@@ -47,9 +47,22 @@ namespace rockcut
       ExplicitDynamics<dim>                    dynamics;
     };
 
+    /**
+     * The interval's mean force on one part of the cutter (CutterPart),
+     * N: its cutting and normal components, as the cut's, and the
+     * components along the part's nominal normal (pressing the rock) and
+     * up its profile (the rock's friction on the cutter).
+     */
+    struct PartForce
+    {
+      double cutting = 0, normal = 0, pressing = 0, sliding = 0;
+    };
+
     /** What the records of an explicit run add to its StepRecords. */
     struct ExplicitRecord
     {
+      /** The force by cutter part (empty without a PDC cutter). */
+      std::vector<PartForce> parts;
       /** Time, s. */
       double time = 0;
       /** Time steps taken so far. */

@@ -7,6 +7,7 @@
 #include <deal.II/base/bounding_box.h>
 
 #include <rockcut/contact/contact_search.h>
+#include <rockcut/explicit/cutter_parts.h>
 #include <rockcut/explicit/dof_layout.h>
 #include <rockcut/geometry/obstacle.h>
 #include <rockcut/solver/newton_solver.h>
@@ -35,6 +36,8 @@ namespace rockcut
       unsigned int n_stick = 0;
       /** Largest penetration of an owned node, m. */
       double max_penetration = 0;
+      /** The force split by cutter part (with a part sorter). */
+      CutterPartForces<dim> parts;
     };
 
     /**
@@ -120,6 +123,16 @@ namespace rockcut
         return nodes.size();
       }
 
+      /**
+       * Split the force by cutter part with @p sorter (kept by the caller;
+       * null: no split).
+       */
+      void
+      set_part_sorter(const CutterPartSorter<dim> *sorter)
+      {
+        part_sorter = sorter;
+      }
+
     private:
       /** A candidate node and its contact state. */
       struct Node
@@ -151,6 +164,7 @@ namespace rockcut
       BoundingBox<dim>              search_box;
       double                        kappa;
       double                        mu;
+      const CutterPartSorter<dim>  *part_sorter = nullptr;
       std::vector<Node>             nodes;
     };
   } // namespace explicit_dynamics
