@@ -25,7 +25,14 @@
 //    one record); the forces agree within 1e-3 of the largest force (a
 //    partition bug shows as a different eroded set or an O(1) force
 //    difference), without the corner contact (Solver/Explicit/Corner
-//    contact);
+//    contact) and without the crushed particles;
+//  - the same cut with the crushed particles (on in the shipped file):
+//    every rank holds all discs, the face contacts are summed over the
+//    ranks, and the discs' contacts with each other turn round-off into
+//    slightly different contact histories, 3e-3 of the largest force
+//    apart; the forces must agree within 1e-2 and the eroded volumes as
+//    above (a face contact counted on two ranks, or a disc missing on
+//    one, is of order one);
 //  - the corner contact, whose springs act on the exposed faces of ghost
 //    cells and whose state passes from rank to rank: a sharp cutter's
 //    corner slid 2 mm, 15 um deep, over an elastic one-row sample (p4est
@@ -116,17 +123,28 @@ main(int argc, char **argv)
                                  "    end\n"
                                  "  end\n"
                                  "end\n";
-  const std::string cut_solver = "subsection Solver\n"
-                                 "  subsection Explicit\n"
-                                 "    set Local damping = 0\n"
-                                 "    set Corner contact = false\n"
-                                 "  end\n"
-                                 "end\n";
+  const auto        cut_solver = [](const bool particles) {
+    return std::string("subsection Solver\n"
+                              "  subsection Explicit\n"
+                              "    set Local damping = 0\n"
+                              "    set Corner contact = false\n"
+                              "    set Crushed particles = ") +
+           (particles ? "true" : "false") +
+           "\n"
+                  "  end\n"
+                  "end\n";
+  };
   rockcut_tests::compare_on_ranks(
     log,
     "eroding cut",
-    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver)),
+    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(false))),
     1e-3,
+    1);
+  rockcut_tests::compare_on_ranks(
+    log,
+    "eroding cut with crushed particles",
+    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(true))),
+    1e-2,
     1);
   rockcut_tests::compare_on_ranks(log,
                                   "corner sliding across the partition",

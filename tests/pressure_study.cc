@@ -242,6 +242,10 @@ subsection Erosion
 end
 subsection Solver
   set Time integration = quasi-static
+  subsection Explicit
+    # The shipped file's crushed particles need the explicit engine.
+    set Crushed particles = false
+  end
 end
 subsection Loading
   set Cut steps = 8
