@@ -82,38 +82,32 @@ namespace rockcut
     {
       cells.clear();
       faces.clear();
-      for (const auto &cell : model.dof_handler.active_cell_iterators())
-        {
-          if (cell->is_artificial() || surface.is_eroded(cell))
-            continue;
-          BoundingBox<dim> box = search_box;
-          box.extend(2 * cell->diameter());
-          if (!box.point_inside(cell->center()))
-            continue;
-          const auto dofs = quadrilateral_vertex_dofs(layout, cell);
-          if (cell->is_locally_owned())
+      visit_surface_cells(
+        model,
+        layout,
+        surface,
+        search_box,
+        [&](const auto &cell, const auto &dofs) {
+          if (!cell->is_locally_owned())
+            return;
+          Cell entry;
+          entry.dofs     = dofs;
+          entry.diameter = cell->diameter();
+          for (unsigned int v = 0; v < 4; ++v)
+            entry.vertices[v] = cell->vertex(v);
+          cells.push_back(entry);
+        },
+        [&](const auto &cell, const auto &dofs, const unsigned int f) {
+          Face face;
+          for (unsigned int i = 0; i < 2; ++i)
             {
-              Cell entry;
-              entry.dofs     = dofs;
-              entry.diameter = cell->diameter();
-              for (unsigned int v = 0; v < 4; ++v)
-                entry.vertices[v] = cell->vertex(v);
-              cells.push_back(entry);
+              const unsigned int v =
+                GeometryInfo<dim>::face_to_cell_vertices(f, i);
+              face.dofs[i]     = dofs[v];
+              face.vertices[i] = cell->vertex(v);
             }
-          for (const unsigned int f : cell->face_indices())
-            if (!surface.exposed_parts(cell, f).empty())
-              {
-                Face face;
-                for (unsigned int i = 0; i < 2; ++i)
-                  {
-                    const unsigned int v =
-                      GeometryInfo<dim>::face_to_cell_vertices(f, i);
-                    face.dofs[i]     = dofs[v];
-                    face.vertices[i] = cell->vertex(v);
-                  }
-                faces.push_back(face);
-              }
-        }
+          faces.push_back(face);
+        });
       faces_changed = true;
     }
 

@@ -51,37 +51,30 @@ namespace rockcut
     CrushedParticles<dim>::rebuild(const VectorType &mass)
     {
       faces.clear();
-      for (const auto &cell : model.dof_handler.active_cell_iterators())
-        {
-          if (cell->is_artificial() || surface.is_eroded(cell))
-            continue;
-          BoundingBox<dim> box = search_box;
-          box.extend(2 * cell->diameter());
-          if (!box.point_inside(cell->center()))
-            continue;
-          const auto dofs = quadrilateral_vertex_dofs(layout, cell);
-          for (const unsigned int f : cell->face_indices())
-            if (!surface.exposed_parts(cell, f).empty())
-              {
-                Face face;
-                face.cell_dofs = dofs;
-                for (unsigned int v = 0; v < 4; ++v)
-                  face.cell_vertices[v] = cell->vertex(v);
-                face.owned = cell->is_locally_owned();
-                for (unsigned int i = 0; i < 2; ++i)
-                  {
-                    const unsigned int v =
-                      GeometryInfo<dim>::face_to_cell_vertices(f, i);
-                    face.dofs[i]     = dofs[v];
-                    face.vertices[i] = cell->vertex(v);
-                    // Owned entries come first in the local numbering.
-                    face.vertex_owned[i] =
-                      dofs[v][0] < model.owned.n_elements();
-                    face.vertex_mass[i] = mass.local_element(dofs[v][0]);
-                  }
-                faces.push_back(face);
-              }
-        }
+      visit_surface_cells(
+        model,
+        layout,
+        surface,
+        search_box,
+        [](const auto &, const auto &) {},
+        [&](const auto &cell, const auto &dofs, const unsigned int f) {
+          Face face;
+          face.cell_dofs = dofs;
+          for (unsigned int v = 0; v < 4; ++v)
+            face.cell_vertices[v] = cell->vertex(v);
+          face.owned = cell->is_locally_owned();
+          for (unsigned int i = 0; i < 2; ++i)
+            {
+              const unsigned int v =
+                GeometryInfo<dim>::face_to_cell_vertices(f, i);
+              face.dofs[i]     = dofs[v];
+              face.vertices[i] = cell->vertex(v);
+              // Owned entries come first in the local numbering.
+              face.vertex_owned[i] = dofs[v][0] < model.owned.n_elements();
+              face.vertex_mass[i]  = mass.local_element(dofs[v][0]);
+            }
+          faces.push_back(face);
+        });
     }
 
     template <int dim>
@@ -303,29 +296,25 @@ namespace rockcut
 
     template <int dim>
     void
-    CrushedParticles<dim>::rock_contact(const Particle      &p,
-                                        const RockContact   &c,
-                                        const VectorType    &v,
-                                        const double         dt_k,
-                                        Particle            &on,
-                                        ParticleTotals<dim> &totals,
-                                        VectorType          &force,
-                                        VectorType          &dissipative)
+    CrushedParticles<dim>::rock_contact(const Particle    &p,
+                                        const RockContact &c,
+                                        Particle          &on,
+                                        RockPass          &pass)
     {
       const double    m   = std::min(p.mass, c.mass);
-      const double    k_n = parameters.stiffness * m / (dt_k * dt_k);
+      const double    k_n = parameters.stiffness * m / (pass.dt_k * pass.dt_k);
       const PairForce f   = pair_force(p.radius - c.distance,
                                      c.normal,
-                                     p.v - face_velocity(*c.face, c.s, v),
+                                     p.v - face_velocity(*c.face, c.s, pass.v),
                                      k_n,
                                      p.mass * c.mass / (p.mass + c.mass),
                                      parameters.rock_friction,
                                      c.key,
-                                     totals);
+                                     pass.totals);
       on.force += f.total;
       on.dissipative += f.dissipative;
-      totals.spring_energy += f.spring_energy;
-      push_face(*c.face, c.s, f, force, dissipative);
+      pass.totals.spring_energy += f.spring_energy;
+      push_face(*c.face, c.s, f, pass.force, pass.dissipative);
     }
 
     template <int dim>
@@ -334,13 +323,8 @@ namespace rockcut
       const Particle                                           &p,
       const std::vector<std::pair<unsigned int, unsigned int>> &points,
       const std::vector<unsigned int>                          &covered,
-      const VectorType                                         &u,
-      const VectorType                                         &v,
-      const double                                              dt_k,
       Particle                                                 &on,
-      ParticleTotals<dim>                                      &totals,
-      VectorType                                               &force,
-      VectorType                                               &dissipative)
+      RockPass                                                 &pass)
     {
       std::vector<unsigned int> done;
       for (const auto &[k, end] : points)
@@ -352,7 +336,7 @@ namespace rockcut
             continue;
           done.push_back(dof);
           const Point<dim> q =
-            current_position<dim>(face.vertices[end], face.dofs[end], u);
+            current_position<dim>(face.vertices[end], face.dofs[end], pass.u);
           const double distance = p.x.distance(q);
           // A hanging vertex has no mass of its own (its force goes to the
           // vertices it hangs on): the face's decides. Skipping it would
@@ -368,20 +352,15 @@ namespace rockcut
                               (p.x - q) / distance,
                               m_vertex,
                               ContactKey{2, p.id, dof}};
-          rock_contact(p, c, v, dt_k, on, totals, force, dissipative);
+          rock_contact(p, c, on, pass);
         }
     }
 
     template <int dim>
     void
-    CrushedParticles<dim>::face_contacts(const unsigned int   i,
-                                         const VectorType    &u,
-                                         const VectorType    &v,
-                                         const double         dt_k,
-                                         Particle            &on,
-                                         ParticleTotals<dim> &totals,
-                                         VectorType          &force,
-                                         VectorType          &dissipative)
+    CrushedParticles<dim>::face_contacts(const unsigned int i,
+                                         Particle          &on,
+                                         RockPass          &pass)
     {
       const Particle &p = particles[i];
       // Vertices touched inside one of their faces, and point contacts.
@@ -425,11 +404,10 @@ namespace rockcut
                                      face.dofs[1][0]}};
           if (!face.owned || !(c.mass > 0))
             continue;
-          totals.n_through_faces += signed_distance < 0 ? 1 : 0;
-          rock_contact(p, c, v, dt_k, on, totals, force, dissipative);
+          pass.totals.n_through_faces += signed_distance < 0 ? 1 : 0;
+          rock_contact(p, c, on, pass);
         }
-      vertex_contacts(
-        p, points, covered, u, v, dt_k, on, totals, force, dissipative);
+      vertex_contacts(p, points, covered, on, pass);
     }
 
     template <int dim>
@@ -510,8 +488,9 @@ namespace rockcut
       step = dt;
       next_history.clear();
       update_face_geometry(u);
+      RockPass pass{u, v, dt_k, totals, force, dissipative};
       for (unsigned int i = 0; i < particles.size(); ++i)
-        face_contacts(i, u, v, dt_k, on[i], totals, force, dissipative);
+        face_contacts(i, on[i], pass);
       if (Utilities::MPI::this_mpi_process(model.comm) == 0)
         cutter_and_pair_contacts(obstacle, cutter_velocity, dt_k, on, totals);
       // Every rank gets the same sums: the particles stay identical.

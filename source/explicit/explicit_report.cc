@@ -140,34 +140,37 @@ namespace rockcut
         if (records.back().parts.empty())
           return;
         std::vector<PartForce>          mean(n_cutter_parts);
-        double                          steps  = 0;
-        const std::vector<unsigned int> window = window_records(result);
+        double                          length   = 0;
+        const std::vector<unsigned int> window   = window_records(result);
+        const auto                      distance = [&](const unsigned int m) {
+          return result.steps[window[m]].cut_distance;
+        };
         for (unsigned int j = 0; j < window.size(); ++j)
-          for (unsigned int i = 0; i < n_cutter_parts; ++i)
-            {
-              const auto distance = [&](const unsigned int m) {
-                return result.steps[window[m]].cut_distance;
-              };
-              const double w =
-                window.size() == 1 ?
-                  1.0 :
-                  0.5 * (distance(
-                           std::min<unsigned int>(j + 1, window.size() - 1)) -
-                         distance(j > 0 ? j - 1 : 0));
-              const PartForce f = records[window[j]].parts[i];
-              mean[i].cutting += w * f.cutting;
-              mean[i].normal += w * f.normal;
-              mean[i].pressing += w * f.pressing;
-              mean[i].sliding += w * f.sliding;
-              steps += i == 0 ? w : 0;
-            }
+          {
+            // The record's share of the window's length.
+            const double w =
+              window.size() == 1 ?
+                1.0 :
+                0.5 *
+                  (distance(std::min<unsigned int>(j + 1, window.size() - 1)) -
+                   distance(j > 0 ? j - 1 : 0));
+            length += w;
+            for (unsigned int i = 0; i < n_cutter_parts; ++i)
+              {
+                const PartForce &f = records[window[j]].parts[i];
+                mean[i].cutting += w * f.cutting;
+                mean[i].normal += w * f.normal;
+                mean[i].pressing += w * f.pressing;
+                mean[i].sliding += w * f.sliding;
+              }
+          }
         double total = 0;
         for (const PartForce &f : mean)
           total += f.cutting;
         for (unsigned int i = 0; i < n_cutter_parts; ++i)
           {
             const std::string name = "cutter_" + cutter_part_name(i);
-            const double      s    = steps > 0 ? 1 / steps : 0;
+            const double      s    = length > 0 ? 1 / length : 0;
             result.metrics.emplace_back(name + "_cutting_force_N",
                                         s * mean[i].cutting);
             result.metrics.emplace_back(name + "_normal_force_N",

@@ -345,18 +345,29 @@ namespace rockcut
       };
 
       /**
+       * One evaluation of the rock contacts: the displacement and the node
+       * velocities (owned and ghost entries), the stiffness step, and where
+       * the totals, the node forces and their dissipative parts go.
+       */
+      struct RockPass
+      {
+        const VectorType    &u;
+        const VectorType    &v;
+        const double         dt_k;
+        ParticleTotals<dim> &totals;
+        VectorType          &force;
+        VectorType          &dissipative;
+      };
+
+      /**
        * The force of contact @p c on particle @p p (into @p on, the
-       * reactions into @p force and @p dissipative).
+       * reactions into the pass's force and dissipative part).
        */
       void
-      rock_contact(const Particle      &p,
-                   const RockContact   &c,
-                   const VectorType    &v,
-                   const double         dt_k,
-                   Particle            &on,
-                   ParticleTotals<dim> &totals,
-                   VectorType          &force,
-                   VectorType          &dissipative);
+      rock_contact(const Particle    &p,
+                   const RockContact &c,
+                   Particle          &on,
+                   RockPass          &pass);
 
       /**
        * The point contacts of particle @p p with the vertices @p points
@@ -368,28 +379,18 @@ namespace rockcut
         const Particle                                           &p,
         const std::vector<std::pair<unsigned int, unsigned int>> &points,
         const std::vector<unsigned int>                          &covered,
-        const VectorType                                         &u,
-        const VectorType                                         &v,
-        const double                                              dt_k,
         Particle                                                 &on,
-        ParticleTotals<dim>                                      &totals,
-        VectorType                                               &force,
-        VectorType                                               &dissipative);
+        RockPass                                                 &pass);
 
       /**
        * The contacts of particle @p i with this rank's faces: its force
-       * into @p on_particle, the reactions into @p force and
-       * @p dissipative.
+       * into @p on_particle, the reactions into the pass's force and
+       * dissipative part.
        */
       void
-      face_contacts(const unsigned int   i,
-                    const VectorType    &u,
-                    const VectorType    &v,
-                    const double         dt_k,
-                    Particle            &on_particle,
-                    ParticleTotals<dim> &totals,
-                    VectorType          &force,
-                    VectorType          &dissipative);
+      face_contacts(const unsigned int i,
+                    Particle          &on_particle,
+                    RockPass          &pass);
 
       /** Rank 0's part: the cutter's and the pairs' forces. */
       void

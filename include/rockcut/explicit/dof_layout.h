@@ -8,6 +8,7 @@
 
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <rockcut/geometry/exposed_surface.h>
 #include <rockcut/solver/fe_model.h>
 
 #include <array>
@@ -159,6 +160,39 @@ namespace rockcut
       for (unsigned int i = 0; i < local.size(); ++i)
         dofs[layout.node_of_dof[i]][layout.component_of_dof[i]] = local[i];
       return dofs;
+    }
+
+    /**
+     * Visit the surviving (not artificial, not eroded) local 2D Q1 cells of
+     * @p model near @p search_box (the centre inside the box widened by
+     * twice the cell's diameter) with their vertex dofs: @p on_cell(cell,
+     * dofs) for each, then @p on_face(cell, dofs, f) for each face f with
+     * an exposed part on @p surface. The corner contact and the crushed
+     * particles collect their cells and faces so.
+     */
+    template <int dim, typename CellVisitor, typename FaceVisitor>
+    inline void
+    visit_surface_cells(const solver::FEModel<dim>          &model,
+                        const DofLayout<dim>                &layout,
+                        const geometry::ExposedSurface<dim> &surface,
+                        const BoundingBox<dim>              &search_box,
+                        const CellVisitor                   &on_cell,
+                        const FaceVisitor                   &on_face)
+    {
+      for (const auto &cell : model.dof_handler.active_cell_iterators())
+        {
+          if (cell->is_artificial() || surface.is_eroded(cell))
+            continue;
+          BoundingBox<dim> box = search_box;
+          box.extend(2 * cell->diameter());
+          if (!box.point_inside(cell->center()))
+            continue;
+          const auto dofs = quadrilateral_vertex_dofs(layout, cell);
+          on_cell(cell, dofs);
+          for (const unsigned int f : cell->face_indices())
+            if (!surface.exposed_parts(cell, f).empty())
+              on_face(cell, dofs, f);
+        }
     }
   } // namespace explicit_dynamics
 } // namespace rockcut
