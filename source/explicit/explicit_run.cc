@@ -169,11 +169,12 @@ namespace rockcut
           std::make_unique<postprocess::Visualization<dim>>(parameters.output,
                                                             directory);
       advance(c, result);
-      result.window =
-        postprocess::steady_window(result.steps,
-                                   c.path.length(),
-                                   parameters.output.steady_window_start,
-                                   solver::nominal_cut_area<dim>(parameters));
+      result.window = postprocess::steady_window(
+        result.steps,
+        c.path.length(),
+        parameters.output.steady_window_start,
+        solver::nominal_cut_area<dim>(parameters),
+        solver::cut_span<dim>(parameters, c.path, c.motion.stop_distance()));
       add_explicit_results(parameters,
                            records,
                            c.dynamics.mass_scaling(),

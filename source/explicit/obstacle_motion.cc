@@ -90,6 +90,17 @@ namespace rockcut
 
     template <int dim>
     double
+    ObstacleMotion<dim>::stop_distance() const
+    {
+      // A cut too short for its ramps has no steady part to keep apart.
+      if (phases.empty() || phases.back().from != 1.0 ||
+          phases.back().ramp < ramp)
+        return 0;
+      return speed * phases.back().ramp * ramp_integral(1.0);
+    }
+
+    template <int dim>
+    double
     ObstacleMotion<dim>::pressure_factor(const double t) const
     {
       return pressure_phase && ramp > 0 ? smooth_ramp(t / ramp) : 1.0;

@@ -55,11 +55,12 @@ namespace rockcut
         Patterns::Anything(),
         "Start of the window over which summary.json averages the forces and "
         "computes the MSE, as a fraction of the cut length in [0, 0.999) "
-        "(dimensionless), or 'auto': the earliest start from which the mean "
-        "cutting and normal forces of the first and second halves of the "
-        "rest of the cut agree within 10 %, among the starts in the first "
-        "half of the cut (at least 4 steps; if no start qualifies, the "
-        "second half of the cut, reported as not steady).");
+        "(dimensionless), or 'auto': the cut distance at which the whole "
+        "cutter is engaged (its lowest point has crossed the sample's front "
+        "face x = 0), reported as steady if the mean cutting and normal "
+        "forces of the window's first and second halves agree within 10 %. "
+        "Either way the window ends where the cutter's stop ramp begins "
+        "(explicit engine).");
       prm.leave_subsection();
     }
 

@@ -90,41 +90,36 @@ namespace rockcut
       select_window(const std::vector<StepRecord> &steps,
                     const double                   cut_length,
                     const double                   start_fraction,
+                    const CutSpan                 &span,
                     bool                          &steady)
       {
         std::vector<const StepRecord *> cut;
         for (const StepRecord &s : steps)
-          if (s.time > 1)
+          if (s.time > 1 && s.cut_distance <= span.end * (1 + 1e-12))
             cut.push_back(&s);
         steady = true;
         if (cut.empty() || cut_length <= 0)
           return {&steps.back()};
+        const double                    start = start_fraction >= 0 ?
+                                                  start_fraction * cut_length * (1 - 1e-12) :
+                                                  span.engaged * (1 - 1e-12);
+        std::vector<const StepRecord *> window;
+        for (const StepRecord *s : cut)
+          if (s->cut_distance >= start)
+            window.push_back(s);
         if (start_fraction >= 0)
+          return window.empty() ? std::vector<const StepRecord *>{cut.back()} :
+                                  window;
+        // A cut too short to be engaged over 4 records has no steady part:
+        // its second half, flagged as not steady.
+        if (window.size() < 4)
           {
-            std::vector<const StepRecord *> window;
-            for (const StepRecord *s : cut)
-              if (s->cut_distance >= start_fraction * cut_length * (1 - 1e-12))
-                window.push_back(s);
-            return window.empty() ?
-                     std::vector<const StepRecord *>{cut.back()} :
-                     window;
+            steady = false;
+            return std::vector<const StepRecord *>(cut.begin() + cut.size() / 2,
+                                                   cut.end());
           }
-        // A window shorter than half the cut is a fluctuation that
-        // happens to agree with itself, not a steady state.
-        const double latest_start =
-          0.5 * (cut.front()->cut_distance + cut.back()->cut_distance);
-        for (unsigned int k = 0;
-             k + 4 <= cut.size() && cut[k]->cut_distance <= latest_start;
-             ++k)
-          {
-            const std::vector<const StepRecord *> window(cut.begin() + k,
-                                                         cut.end());
-            if (halves_agree(window))
-              return window;
-          }
-        steady = false;
-        return std::vector<const StepRecord *>(cut.begin() + cut.size() / 2,
-                                               cut.end());
+        steady = halves_agree(window);
+        return window;
       }
     } // namespace
 
@@ -142,13 +137,14 @@ namespace rockcut
     steady_window(const std::vector<StepRecord> &steps,
                   const double                   cut_length,
                   const double                   start_fraction,
-                  const double                   nominal_area)
+                  const double                   nominal_area,
+                  const CutSpan                 &span)
     {
       SteadyWindow window;
       if (steps.empty())
         return window;
       const std::vector<const StepRecord *> selected =
-        select_window(steps, cut_length, start_fraction, window.steady);
+        select_window(steps, cut_length, start_fraction, span, window.steady);
       window.start          = selected.front()->cut_distance;
       window.end            = selected.back()->cut_distance;
       window.n_steps        = selected.size();

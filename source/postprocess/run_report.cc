@@ -176,7 +176,8 @@ namespace rockcut
         std::max({std::abs(w.cutting_force), std::abs(w.normal_force), 1e-300});
       out << "steady window: " << w.n_steps << " steps, cut distance "
           << rounded(w.start * 1e3) << " to " << rounded(w.end * 1e3) << " mm"
-          << (w.steady ? "" : " (no steady state found)") << std::endl
+          << (w.steady ? "" : " (not steady: its halves differ by over 10 %)")
+          << std::endl
           << "mean forces: Fc " << rounded_force(w.cutting_force, scale)
           << " N, Fn " << rounded_force(w.normal_force, scale) << " N";
       if (p.dimension == 3)

@@ -1,6 +1,7 @@
 #include <rockcut/geometry/pdc_cutter.h>
 #include <rockcut/solver/cut_metrics.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace rockcut
@@ -54,6 +55,24 @@ namespace rockcut
     }
 
     template <int dim>
+    postprocess::CutSpan
+    cut_span(const RunParameters               &p,
+             const geometry::ObstaclePath<dim> &path,
+             const double                       stop_distance)
+    {
+      postprocess::CutSpan span;
+      span.end = std::max(0.0, path.length() - stop_distance);
+      if (p.obstacle.type != geometry::ObstacleType::pdc_cutter)
+        return span;
+      // The lowest point's x along the cut: x0 + s d_x.
+      const double x0    = path.start()[0];
+      const double along = path.direction()[0];
+      if (x0 < 0 && along > 0)
+        span.engaged = std::min(-x0 / along, span.end);
+      return span;
+    }
+
+    template <int dim>
     ObstacleForces
     force_components(const Tensor<1, dim>              &force,
                      const geometry::ObstaclePath<dim> &path,
@@ -101,6 +120,14 @@ namespace rockcut
                  const double);
     template double
     nominal_cut_area<2>(const RunParameters &);
+    template postprocess::CutSpan
+    cut_span<2>(const RunParameters &,
+                const geometry::ObstaclePath<2> &,
+                const double);
+    template postprocess::CutSpan
+    cut_span<3>(const RunParameters &,
+                const geometry::ObstaclePath<3> &,
+                const double);
     template double
     nominal_cut_area<3>(const RunParameters &);
     template ObstacleForces

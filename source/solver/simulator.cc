@@ -735,7 +735,8 @@ namespace rockcut
         postprocess::steady_window(result.steps,
                                    c.path.length(),
                                    parameters.output.steady_window_start,
-                                   nominal_cut_area<dim>(parameters));
+                                   nominal_cut_area<dim>(parameters),
+                                   cut_span<dim>(parameters, c.path, 0));
       postprocess::CycleRecord record;
       record.cycle             = cycle;
       record.n_dofs            = result.n_dofs;

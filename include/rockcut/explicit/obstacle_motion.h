@@ -57,6 +57,14 @@ namespace rockcut
         return phases.empty() ? 0 : phases.back().end;
       }
 
+      /**
+       * The distance the obstacle covers in the final ramp of the cut
+       * phase (its stop), m; 0 without a cut phase or when the cut is too
+       * short to reach full speed (its ramps then span the whole cut).
+       */
+      double
+      stop_distance() const;
+
       /** The path. */
       const geometry::ObstaclePath<dim> &
       obstacle_path() const

@@ -6,6 +6,7 @@
 #include <deal.II/base/types.h>
 
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -112,22 +113,41 @@ namespace rockcut
     };
 
     /**
-     * The steady window and the cutting metrics over it. With
-     * @p start_fraction >= 0 the window holds the cut steps whose cut
-     * distance is at least that fraction of the cut length; with a negative
-     * value it starts at the earliest cut step from which the mean Fc and
-     * Fn of the first and second halves (by cut distance) of the remaining
-     * steps agree within 10 % (at least 4 steps), and otherwise is the
-     * second half of the cut, flagged as not steady. Without a cut phase it
-     * is the last step. The means are over the cut distance, each step's
-     * stretch from the previous step's relaxed forces to its own.
-     * @p nominal_area (m^2) is the cut area for the nominal MSE.
+     * The part of the cut in which the cutter moves in steady contact, by
+     * cut distance (m): from the distance at which the whole cutter is
+     * engaged (its lowest point has entered the sample) to the distance at
+     * which its stop begins (the explicit engine's deceleration ramp).
+     */
+    struct CutSpan
+    {
+      /** Cut distance at which the cutter is fully engaged, m. */
+      double engaged = 0;
+      /** Cut distance at which the steady motion ends, m. */
+      double end = std::numeric_limits<double>::infinity();
+    };
+
+    /**
+     * The steady window and the cutting metrics over it. The window holds
+     * the cut steps up to @p span's end. With @p start_fraction >= 0 they
+     * start at that fraction of the cut length; with a negative value at
+     * the cutter's full engagement (@p span), and the window is flagged
+     * steady if the mean Fc and Fn of its first and second halves (by cut
+     * distance) agree within 10 %. The entry (the cutter's face meeting
+     * the sample before its edge has) and the stop are transients of the
+     * set-up, not of the rock, and a later start chosen by the forces
+     * themselves would select a window by its own fluctuations. A cut with
+     * fewer than 4 engaged steps gets its second half, flagged as not
+     * steady. Without a cut phase the window is the last step. The means
+     * are over the cut distance, each step's stretch from the previous
+     * step's relaxed forces to its own. @p nominal_area (m^2) is the cut
+     * area for the nominal MSE.
      */
     SteadyWindow
     steady_window(const std::vector<StepRecord> &steps,
                   const double                   cut_length,
                   const double                   start_fraction,
-                  const double                   nominal_area = 0);
+                  const double                   nominal_area = 0,
+                  const CutSpan                 &span         = CutSpan());
 
     /**
      * The number of @p steps whose removal was left unequilibrated

@@ -38,6 +38,19 @@ namespace rockcut
     double
     nominal_cut_area(const RunParameters &p);
 
+    /**
+     * The steady part of the cut of @p path (postprocess::CutSpan): the
+     * PDC cutter is engaged once its lowest point, moving along the cut
+     * direction, has crossed the sample's front face x = 0 (at once if it
+     * starts over the sample, and for other obstacles); the steady motion
+     * ends @p stop_distance (m) before the end of the cut.
+     */
+    template <int dim>
+    postprocess::CutSpan
+    cut_span(const RunParameters               &p,
+             const geometry::ObstaclePath<dim> &path,
+             const double                       stop_distance);
+
     /** Cutting, normal and lateral force on the obstacle, N. */
     struct ObstacleForces
     {
