@@ -203,6 +203,11 @@ main(int argc, char **argv)
              "subsection Output\n set Steady window start = half\nend",
              {"Steady window start", "auto"});
   check_case(log,
+             "both mass scaling targets",
+             "subsection Solver\n subsection Explicit\n  set Target time step "
+             "= 0.1 us\n  set Target time step factor = 35\n end\nend",
+             {"Target time step factor", "not both"});
+  check_case(log,
              "cut leaves the sample",
              "subsection Cutter\n set Cut length = 20 mm\nend",
              {"Cutter/Cut length", "outside the sample"});

@@ -83,6 +83,7 @@ subsection Solver
   subsection Explicit
     set Local damping    = 0
     set Target time step = 0.02 us
+    set Target time step factor = 0
     set Corner contact   = true
   end
 end

@@ -180,6 +180,7 @@ subsection Solver
   set Time integration = explicit
   subsection Explicit
     set Target time step = 0.1 us
+    set Target time step factor = 0
   end
 end
 subsection Output
@@ -222,6 +223,7 @@ subsection Solver
     set Ramp time        = 10 us
     set Local damping    = 0.8
     set Target time step = 0.01 us
+    set Target time step factor = 0
     set Output interval  = 20
   end
 end

@@ -115,11 +115,30 @@ namespace rockcut
     }
 
     template <int dim>
+    double
+    ExplicitDynamics<dim>::smallest_cell_time_step(const bool scaled) const
+    {
+      double local = std::numeric_limits<double>::max();
+      for (unsigned int c = 0; c < layout.cells().size(); ++c)
+        if (!model.is_eroded(layout.cells()[c]))
+          local = std::min(local,
+                           scaled ? internal.cell_time_step(c) :
+                                    internal.unscaled_time_step(c));
+      return local;
+    }
+
+    template <int dim>
     void
     ExplicitDynamics<dim>::initialize()
     {
       if (obstacle != nullptr && motion != nullptr)
         obstacle->set_translation(motion->translation(0));
+      target_step = parameters.target_time_step;
+      if (parameters.target_time_step_factor > 0)
+        target_step =
+          parameters.target_time_step_factor * parameters.safety_factor *
+          step_factor() *
+          Utilities::MPI::min(smallest_cell_time_step(false), model.comm);
       update_mass_scaling();
       lumped_mass.assemble(internal.mass_flags(), mass, inverse_mass);
       layout.zero_supported(v);
@@ -129,11 +148,7 @@ namespace rockcut
         mean_velocity.local_element(i) = v.local_element(i);
       // The first step's stiffness and the start of the collapse check
       // come from the cells' limits of the reference configuration.
-      double local = std::numeric_limits<double>::max();
-      for (unsigned int c = 0; c < layout.cells().size(); ++c)
-        if (!model.is_eroded(layout.cells()[c]))
-          local = std::min(local, internal.cell_time_step(c));
-      last_totals.stable_time_step = local;
+      last_totals.stable_time_step = smallest_cell_time_step(true);
       choose_next_step();
       last_step = next_step;
       evaluate_forces(true, Tensor<1, dim>());
@@ -349,9 +364,9 @@ namespace rockcut
       // The target step, which the step never exceeds, rather than the
       // step's fluctuations; without mass scaling the last step (the next
       // one before the first).
-      return parameters.target_time_step > 0 ? parameters.target_time_step :
-             last_step > 0                   ? last_step :
-                                               next_step;
+      return target_step > 0 ? target_step :
+             last_step > 0   ? last_step :
+                               next_step;
     }
 
     template <int dim>
@@ -420,8 +435,8 @@ namespace rockcut
           throw Instability(where.str());
         }
       double dt = parameters.safety_factor * step_factor() * stable_step;
-      if (parameters.target_time_step > 0)
-        dt = std::min(dt, parameters.target_time_step);
+      if (target_step > 0)
+        dt = std::min(dt, target_step);
       if (fixed_step > 0)
         dt = fixed_step;
       if (first_step == 0)
@@ -456,7 +471,7 @@ namespace rockcut
     void
     ExplicitDynamics<dim>::update_mass_scaling()
     {
-      if (parameters.target_time_step <= 0)
+      if (target_step <= 0)
         return;
       const double limit  = parameters.safety_factor * step_factor();
       unsigned int raised = 0;
@@ -465,9 +480,9 @@ namespace rockcut
           if (model.is_eroded(layout.cells()[c]))
             continue;
           const double dt = limit * internal.cell_time_step(c);
-          if (dt < parameters.target_time_step)
+          if (dt < target_step)
             {
-              const double ratio = parameters.target_time_step / dt;
+              const double ratio = target_step / dt;
               raised += lumped_mass.raise_scaling(
                 c, lumped_mass.scaling(c) * ratio * ratio * (1 + 1e-12));
             }

@@ -1,5 +1,6 @@
 #include <rockcut/explicit/explicit_parameters.h>
 #include <rockcut/parameters/declare_entry.h>
+#include <rockcut/parameters/input_error.h>
 #include <rockcut/parameters/units.h>
 
 namespace rockcut
@@ -33,8 +34,20 @@ namespace rockcut
           "Selective mass scaling: every cell whose stable step (times the "
           "safety factor) is below this value gets its density raised until "
           "it reaches it; the added mass is reported in % of the total and "
-          "where. 0 switches mass scaling off. Unit: time (s, ms, us; a bare "
-          "number is s).");
+          "where. 0 switches mass scaling off (or leaves it to 'Target time "
+          "step factor'). Unit: time (s, ms, us; a bare number is s).");
+        declare_entry(
+          prm,
+          "Target time step factor",
+          "0",
+          QuantityPattern(Quantity::dimensionless, 0, 1e4),
+          "Selective mass scaling with its target given as this multiple "
+          "of the mesh's stable time step at the start (the smallest "
+          "cell's limit times the safety and step factors): the smallest "
+          "cells then get their density raised by the square of it at every "
+          "refinement, so that the added inertia does not grow as the mesh "
+          "is refined, as it does with a fixed 'Target time step'. 0: off. "
+          "Only one of the two may be set. Dimensionless.");
         declare_entry(
           prm,
           "Minimum time step fraction",
@@ -234,6 +247,12 @@ namespace rockcut
       safety_factor =
         number("Time step safety factor", Quantity::dimensionless);
       target_time_step = number("Target time step", Quantity::time);
+      target_time_step_factor =
+        number("Target time step factor", Quantity::dimensionless);
+      if (target_time_step > 0 && target_time_step_factor > 0)
+        throw InputError(
+          "Solver/Explicit/Target time step factor: set either it or "
+          "'Target time step', not both (one of them must be 0)");
       minimum_time_step_fraction =
         number("Minimum time step fraction", Quantity::dimensionless);
       linear_viscosity =

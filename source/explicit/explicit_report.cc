@@ -28,15 +28,16 @@ namespace rockcut
           << " s (safety " << rounded(e.safety_factor)
           << " x smallest cell limit " << rounded(dynamics.stable_time_step())
           << " s";
-      if (e.target_time_step > 0)
-        out << ", mass scaling target " << rounded(e.target_time_step) << " s";
+      if (mass.target_time_step > 0)
+        out << ", mass scaling target " << rounded(mass.target_time_step)
+            << " s";
       out << "), speed "
           << format_quantity(p.loading.cutter_speed, Quantity::velocity)
           << ", duration " << rounded(motion.end_time()) << " s";
       if (!p.output.test_output)
         out << ", about " << std::lround(steps) << " steps";
       out << std::endl;
-      if (e.target_time_step > 0)
+      if (mass.target_time_step > 0)
         {
           const auto box = mass.region.get_boundary_points();
           out << "mass scaling: " << rounded(mass.added_percent())
@@ -212,34 +213,34 @@ namespace rockcut
           corner_depth  = std::max(corner_depth, r.corner_depth);
           buried += r.buried_corner_steps;
         }
-      result.metrics = {
-        {"energy_balance_error", e.error()},
-        {"energy_balance_error_window_max", window.balance_error},
-        {"kinetic_to_internal_ratio", window.kinetic_ratio},
-        {"contact_duty", window.contact_duty},
-        {"cutter_work_J", e.cutter_work},
-        {"pressure_work_J", e.pressure_work},
-        {"mass_scaling_work_J", e.mass_scaling_work},
-        {"kinetic_energy_J", e.kinetic},
-        {"internal_energy_J", e.internal()},
-        {"elastic_energy_J", e.elastic},
-        {"viscous_energy_J", e.viscous},
-        {"damping_energy_J", e.damping},
-        {"damping_drift_energy_J", e.damping_drift},
-        {"friction_energy_J", e.friction},
-        {"contact_spring_energy_J", e.contact_springs},
-        {"removed_energy_J", e.removed()},
-        {"explicit_time_steps", double(records.back().steps)},
-        {"final_time_s", records.back().time},
-        {"time_step_first_s", records.front().time_step},
-        {"time_step_smallest_s", smallest_step},
-        {"cutter_speed_m_per_s", p.loading.cutter_speed},
-        {"mass_scaling_target_s", p.explicit_solver.target_time_step},
-        {"added_mass_percent", mass.added_percent()},
-        {"mass_scaled_cells", double(mass.scaled_cells)},
-        {"mass_scaling_largest_factor", mass.largest_factor},
-        {"corner_depth_max_m", corner_depth},
-        {"buried_corner_steps", double(buried)}};
+      result.metrics = {{"energy_balance_error", e.error()},
+                        {"energy_balance_error_window_max",
+                         window.balance_error},
+                        {"kinetic_to_internal_ratio", window.kinetic_ratio},
+                        {"contact_duty", window.contact_duty},
+                        {"cutter_work_J", e.cutter_work},
+                        {"pressure_work_J", e.pressure_work},
+                        {"mass_scaling_work_J", e.mass_scaling_work},
+                        {"kinetic_energy_J", e.kinetic},
+                        {"internal_energy_J", e.internal()},
+                        {"elastic_energy_J", e.elastic},
+                        {"viscous_energy_J", e.viscous},
+                        {"damping_energy_J", e.damping},
+                        {"damping_drift_energy_J", e.damping_drift},
+                        {"friction_energy_J", e.friction},
+                        {"contact_spring_energy_J", e.contact_springs},
+                        {"removed_energy_J", e.removed()},
+                        {"explicit_time_steps", double(records.back().steps)},
+                        {"final_time_s", records.back().time},
+                        {"time_step_first_s", records.front().time_step},
+                        {"time_step_smallest_s", smallest_step},
+                        {"cutter_speed_m_per_s", p.loading.cutter_speed},
+                        {"mass_scaling_target_s", mass.target_time_step},
+                        {"added_mass_percent", mass.added_percent()},
+                        {"mass_scaled_cells", double(mass.scaled_cells)},
+                        {"mass_scaling_largest_factor", mass.largest_factor},
+                        {"corner_depth_max_m", corner_depth},
+                        {"buried_corner_steps", double(buried)}};
       if (p.explicit_solver.crushed_particles)
         {
           result.metrics.emplace_back("crushed_particles_created",

@@ -234,11 +234,13 @@ namespace rockcut
         return layout;
       }
 
-      /** Where mass scaling added mass. */
+      /** Where mass scaling added mass, and its target step. */
       MassScalingReport
       mass_scaling() const
       {
-        return lumped_mass.report(model);
+        MassScalingReport report = lumped_mass.report(model);
+        report.target_time_step  = target_step;
+        return report;
       }
 
       /** The penalty contact (null without an obstacle). */
@@ -308,6 +310,13 @@ namespace rockcut
       }
 
     private:
+      /**
+       * The smallest limit of this rank's surviving cells, s, with their
+       * mass scaling if @p scaled (the largest double without any).
+       */
+      double
+      smallest_cell_time_step(const bool scaled) const;
+
       /**
        * The net force of owned dof @p i (with mass) at the integer step,
        * damping included: F - beta |F| sign(w) - alpha m v, with v =
@@ -395,15 +404,17 @@ namespace rockcut
       /** The running mean of v over 'Local damping time' (owned dofs). */
       VectorType mean_velocity;
       /** The confining pressure's nodal forces (total-normal friction). */
-      VectorType         pressure_force;
-      bool               total_normal_friction = false;
-      double             current_time          = 0;
-      double             last_step             = 0;
-      double             next_step             = 0;
-      double             first_step            = 0;
-      double             stable_step           = 0;
-      double             fixed_step            = 0;
-      unsigned int       steps                 = 0;
+      VectorType pressure_force;
+      bool       total_normal_friction = false;
+      double     current_time          = 0;
+      double     last_step             = 0;
+      double     next_step             = 0;
+      double     first_step            = 0;
+      /** The mass scaling's target step, s (0: none; set by initialize()). */
+      double             target_step = 0;
+      double             stable_step = 0;
+      double             fixed_step  = 0;
+      unsigned int       steps       = 0;
       Tensor<1, dim>     contact_force;
       OperatorTotals     last_totals;
       EnergyBalance      energy;

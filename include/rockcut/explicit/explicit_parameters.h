@@ -31,6 +31,13 @@ namespace rockcut
        * reached (0: no mass scaling).
        */
       double target_time_step = 0;
+      /**
+       * Target time step of the mass scaling as a multiple of the mesh's
+       * stable step at the start (safety and step factors included;
+       * dimensionless, 0: 'target_time_step' instead). The smallest cells
+       * then get the density factor f^2 at every refinement.
+       */
+      double target_time_step_factor = 0;
       /** Duration of the smooth start and stop of the obstacle, s. */
       double ramp_time = 5e-4;
       /** Linear bulk viscosity coefficient (LS-DYNA's Q2). */

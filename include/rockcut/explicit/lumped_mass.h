@@ -24,6 +24,8 @@ namespace rockcut
       unsigned int scaled_cells = 0;
       /** The largest scaling factor. */
       double largest_factor = 1;
+      /** The target time step of the mass scaling, s (0: none). */
+      double target_time_step = 0;
       /** The box around the centres of the scaled cells (if any). */
       BoundingBox<3> region;
 
