@@ -164,6 +164,16 @@ main(int argc, char **argv)
              "2\nend",
              {"Parametric study/Groove refinement levels", "increase"});
   check_case(log,
+             "study mass-scaling multiples not decreasing",
+             "subsection Parametric study\n set Mass scaling factors = 17.5, "
+             "35\nend",
+             {"Parametric study/Mass scaling factors", "decrease"});
+  check_case(log,
+             "study over groove levels and multiples at once",
+             "subsection Parametric study\n set Mass scaling factors = 35, "
+             "17.5\n set Groove refinement levels = 2, 3\nend",
+             {"Parametric study/Mass scaling factors", "not both"});
+  check_case(log,
              "negative study pressure",
              "subsection Parametric study\n set Confining pressures = 0 psi, "
              "-1000 psi\nend",

@@ -80,8 +80,8 @@ namespace
   {
     const auto runs = rockcut_tests::read_csv("placements/placements.csv");
     const bool shape =
-      runs.size() == 3 && runs[1].size() == 15 && runs[2].size() == 15;
-    log.check("placements.csv has 2 placements of 15 columns", shape);
+      runs.size() == 3 && runs[1].size() == 17 && runs[2].size() == 17;
+    log.check("placements.csv has 2 placements of 17 columns", shape);
     if (!shape || results.size() != 1)
       return;
     const double doc = 0.01 * 0.0254, groove_cell = 1.2e-3 / 4;
@@ -134,8 +134,8 @@ namespace
   {
     const auto rows  = rockcut_tests::read_csv("levels/study.csv");
     const bool shape = results.size() == 2 && rows.size() == 3 &&
-                       rows[1].size() == 18 && rows[2].size() == 18;
-    log.check("levels: study.csv has 2 cases of 18 columns", shape);
+                       rows[1].size() == 20 && rows[2].size() == 20;
+    log.check("levels: study.csv has 2 cases of 20 columns", shape);
     if (!shape)
       return;
     log.check("levels: the cases are at groove levels 1 and 2",
@@ -232,10 +232,12 @@ main(int argc, char **argv)
                                                   "normal_force_error_N",
                                                   "groove_levels",
                                                   "dofs",
-                                                  "confining_pressure_Pa"});
-  log.check("study.csv has 3 cases of 18 columns",
-            rows.size() == 4 && rows[1].size() == 18 && rows[2].size() == 18 &&
-              rows[3].size() == 18);
+                                                  "confining_pressure_Pa",
+                                                  "mass_scaling_factor",
+                                                  "damping_share"});
+  log.check("study.csv has 3 cases of 20 columns",
+            rows.size() == 4 && rows[1].size() == 20 && rows[2].size() == 20 &&
+              rows[3].size() == 20);
   const double chamfers[]   = {0, 0.010 * 0.0254, 0.016 * 0.0254};
   const double back_rakes[] = {10, 20, 30};
   for (unsigned int i = 0; i < 3 && rows.size() == 4; ++i)

@@ -311,21 +311,21 @@ namespace
   check_tables(rockcut_tests::Log &log, const std::vector<double> &pressures)
   {
     const auto rows = rockcut_tests::read_csv("pressures/study.csv");
-    bool       ok   = rows.size() == 4 && rows[0].size() == 18 &&
+    bool       ok   = rows.size() == 4 && rows[0].size() == 20 &&
               rows[0][17] == "confining_pressure_Pa";
     for (unsigned int i = 0; ok && i < 3; ++i)
-      ok = rows[i + 1].size() == 18 &&
+      ok = rows[i + 1].size() == 20 &&
            std::abs(std::stod(rows[i + 1][17]) - pressures[i]) <=
              1e-6 * pressures[i];
-    log.check("study.csv: 18 columns, the last each case's pressure", ok);
+    log.check("study.csv: 20 columns, the 18th each case's pressure", ok);
     const auto runs = rockcut_tests::read_csv("pressures/placements.csv");
-    ok              = runs.size() == 7 && runs[0].size() == 15 &&
+    ok              = runs.size() == 7 && runs[0].size() == 17 &&
          runs[0][14] == "confining_pressure_Pa";
     for (unsigned int j = 0; ok && j < 6; ++j)
-      ok = runs[j + 1].size() == 15 &&
+      ok = runs[j + 1].size() == 17 &&
            std::abs(std::stod(runs[j + 1][14]) - pressures[j / 2]) <=
              1e-6 * pressures[j / 2];
-    log.check("placements.csv: 15 columns, the last each run's pressure", ok);
+    log.check("placements.csv: 17 columns, the 15th each run's pressure", ok);
     bool summaries = true;
     for (unsigned int j = 0; j < 6; ++j)
       summaries =

@@ -27,6 +27,34 @@ namespace rockcut
                                           relative_b * relative_b)};
     }
 
+    CaseChanges
+    case_changes(const CaseResult &a, const CaseResult &b)
+    {
+      CaseChanges c;
+      c.mse           = relative_change(a.mse, a.mse_error, b.mse, b.mse_error);
+      c.mse_nominal   = relative_change(a.mse_nominal, 0, b.mse_nominal, 0);
+      c.cutting_force = relative_change(a.cutting_force,
+                                        a.cutting_force_error,
+                                        b.cutting_force,
+                                        b.cutting_force_error);
+      c.normal_force  = relative_change(a.normal_force,
+                                       a.normal_force_error,
+                                       b.normal_force,
+                                       b.normal_force_error);
+      return c;
+    }
+
+    std::string
+    format_change(const std::pair<double, double> &v, const bool errors)
+    {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(1) << std::setw(6) << 100 * v.first;
+      if (errors)
+        s << " +- " << std::setw(4) << 100 * v.second;
+      s << " %";
+      return s.str();
+    }
+
     std::string
     objectivity_verdict(const double change,
                         const double error,
@@ -53,22 +81,18 @@ namespace rockcut
           if (ca.chamfer_size != cb.chamfer_size ||
               ca.back_rake_angle != cb.back_rake_angle ||
               ca.confining_pressure != cb.confining_pressure ||
+              ca.mass_scaling_factor != cb.mass_scaling_factor ||
               ca.groove_levels >= cb.groove_levels || a.status != "ok" ||
               b.status != "ok")
             continue;
           LevelComparison c;
-          c.coarse = a;
-          c.fine   = b;
-          c.mse    = relative_change(a.mse, a.mse_error, b.mse, b.mse_error);
-          c.mse_nominal   = relative_change(a.mse_nominal, 0, b.mse_nominal, 0);
-          c.cutting_force = relative_change(a.cutting_force,
-                                            a.cutting_force_error,
-                                            b.cutting_force,
-                                            b.cutting_force_error);
-          c.normal_force  = relative_change(a.normal_force,
-                                           a.normal_force_error,
-                                           b.normal_force,
-                                           b.normal_force_error);
+          c.coarse                  = a;
+          c.fine                    = b;
+          const CaseChanges changes = case_changes(a, b);
+          c.mse                     = changes.mse;
+          c.mse_nominal             = changes.mse_nominal;
+          c.cutting_force           = changes.cutting_force;
+          c.normal_force            = changes.normal_force;
           c.verdict = objectivity_verdict(c.mse.first, c.mse.second, tolerance);
           comparisons.push_back(c);
         }
@@ -129,13 +153,7 @@ namespace rockcut
           // One cut per level has no standard error to print.
           const bool errors  = c.fine.n_placements > 1;
           const auto percent = [errors](const std::pair<double, double> &v) {
-            std::ostringstream s;
-            s << std::fixed << std::setprecision(1) << std::setw(6)
-              << 100 * v.first;
-            if (errors)
-              s << " +- " << std::setw(4) << 100 * v.second;
-            s << " %";
-            return s.str();
+            return format_change(v, errors);
           };
           const StudyCase   &g = c.coarse.configuration;
           std::ostringstream nominal;

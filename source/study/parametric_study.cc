@@ -3,6 +3,7 @@
 #include <rockcut/postprocess/output_directory.h>
 #include <rockcut/postprocess/study_figures.h>
 #include <rockcut/solver/simulator.h>
+#include <rockcut/study/mass_scaling_convergence.h>
 #include <rockcut/study/objectivity.h>
 #include <rockcut/study/parametric_study.h>
 #include <rockcut/study/pressure_study.h>
@@ -39,6 +40,24 @@ namespace rockcut
                                    case_name(index) + "_p" + std::to_string(k);
       }
 
+      /**
+       * The damping's work over the cutter work from an explicit run's
+       * @p metrics (NaN without them).
+       */
+      double
+      damping_share(const std::vector<std::pair<std::string, double>> &metrics)
+      {
+        double damping = std::numeric_limits<double>::quiet_NaN(),
+               work    = damping;
+        for (const auto &[key, value] : metrics)
+          if (key == "damping_energy_J")
+            damping = value;
+          else if (key == "cutter_work_J")
+            work = value;
+        return work > 0 ? damping / work :
+                          std::numeric_limits<double>::quiet_NaN();
+      }
+
       /** Run one case on @p comm; the window samples go to a CSV. */
       CaseResult
       run_case(const RunParameters &p, const StudyCase &c, const MPI_Comm comm)
@@ -57,6 +76,7 @@ namespace rockcut
             r.aggressiveness               = w.aggressiveness;
             r.force_angle_deg              = w.force_angle_deg;
             r.n_dofs                       = result.n_dofs;
+            r.damping_share                = damping_share(result.metrics);
             for (const auto &check : result.checks)
               if (!check.passed)
                 r.status = "self-check failed";
@@ -80,7 +100,7 @@ namespace rockcut
       }
 
       /** Numbers of a result, for the reduction over ranks. */
-      constexpr unsigned int n_values = 9;
+      constexpr unsigned int n_values = 10;
 
       void
       pack(const CaseResult &r, double *v)
@@ -96,7 +116,8 @@ namespace rockcut
                                          r.force_angle_deg,
                                          r.wall_time,
                                          status,
-                                         r.n_dofs};
+                                         r.n_dofs,
+                                         r.damping_share};
         std::copy(values, values + n_values, v);
       }
 
@@ -116,6 +137,7 @@ namespace rockcut
                             v[7] == 2 ? "not converged" :
                                         "self-check failed";
         r.n_dofs          = v[8];
+        r.damping_share   = v[9];
         return r;
       }
 
@@ -139,7 +161,8 @@ namespace rockcut
        * remove nothing in its window), the standard errors of the MSE, Fc
        * and Fn (not a number where, of several placements, only one value is
        * usable), the aggressiveness and force angle of the mean forces, the
-       * summed wall time, and the first failure as the status.
+       * summed wall time, the mean damping share, and the first failure as
+       * the status.
        */
       CaseResult
       combine_placements(const StudyCase               &c,
@@ -148,7 +171,7 @@ namespace rockcut
         CaseResult r;
         r.configuration = c;
         r.n_placements  = runs.size();
-        std::vector<double> mse, mse_nominal, fc, fn;
+        std::vector<double> mse, mse_nominal, fc, fn, damping;
         unsigned int        n_with_dofs = 0;
         for (const auto &run : runs)
           if (run.n_dofs > 0)
@@ -173,8 +196,11 @@ namespace rockcut
               mse_nominal.push_back(run.mse_nominal);
             fc.push_back(run.cutting_force);
             fn.push_back(run.normal_force);
+            damping.push_back(run.damping_share);
           }
         const double nan = std::numeric_limits<double>::quiet_NaN();
+        if (!damping.empty())
+          r.damping_share = mean_and_error(damping).first;
         r.mse = r.mse_error = r.mse_nominal = nan;
         if (!mse.empty())
           std::tie(r.mse, r.mse_error) = mean_and_error(mse);
@@ -217,7 +243,8 @@ namespace rockcut
                "cutting_force_N,normal_force_N,aggressiveness,"
                "force_angle_deg,wall_time_s,status,placements,"
                "mse_error_MPa,cutting_force_error_N,normal_force_error_N,"
-               "groove_levels,dofs,confining_pressure_Pa\n"
+               "groove_levels,dofs,confining_pressure_Pa,"
+               "mass_scaling_factor,damping_share\n"
             << std::setprecision(9);
         for (unsigned int i = 0; i < results.size(); ++i)
           {
@@ -228,7 +255,9 @@ namespace rockcut
             out << ',' << r.n_placements << ',' << r.mse_error / 1e6 << ','
                 << r.cutting_force_error << ',' << r.normal_force_error << ','
                 << r.configuration.groove_levels << ',' << r.n_dofs << ','
-                << r.configuration.confining_pressure << '\n';
+                << r.configuration.confining_pressure << ','
+                << r.configuration.mass_scaling_factor << ',' << r.damping_share
+                << '\n';
           }
       }
 
@@ -243,7 +272,7 @@ namespace rockcut
         out << "run,case,placement,mesh_line_depth_m,mse_MPa,mse_nominal_MPa,"
                "cutting_force_N,normal_force_N,aggressiveness,"
                "force_angle_deg,wall_time_s,status,groove_levels,dofs,"
-               "confining_pressure_Pa\n"
+               "confining_pressure_Pa,mass_scaling_factor,damping_share\n"
             << std::setprecision(9);
         for (unsigned int j = 0; j < runs.size(); ++j)
           {
@@ -253,7 +282,9 @@ namespace rockcut
             write_metrics(out, runs[j]);
             out << ',' << runs[j].configuration.groove_levels << ','
                 << runs[j].n_dofs << ','
-                << runs[j].configuration.confining_pressure << '\n';
+                << runs[j].configuration.confining_pressure << ','
+                << runs[j].configuration.mass_scaling_factor << ','
+                << runs[j].damping_share << '\n';
           }
       }
 
@@ -269,11 +300,13 @@ namespace rockcut
                     << " mesh placements (+- its standard error)";
         const bool   levels    = !parameters.study.groove_levels.empty();
         const bool   pressures = !parameters.study.confining_pressures.empty();
+        const bool   factors   = !parameters.study.mass_scaling_factors.empty();
         const double psi =
           units::parse_quantity("1 psi", units::Quantity::pressure);
         std::cout << "\ncase     chamfer  back-rake"
                   << (levels ? "  level" : "")
                   << (pressures ? "   pressure" : "")
+                  << (factors ? "  multiple  damping" : "")
                   << "      MSE  nominal MSE"
                      "       Fc       Fn  Fc/Fn  angle"
                   << (test ? "" : "  wall time") << "  status\n";
@@ -296,6 +329,10 @@ namespace rockcut
             if (pressures)
               std::cout << std::setw(7)
                         << r.configuration.confining_pressure / psi << " psi";
+            if (factors)
+              std::cout << std::setw(10) << r.configuration.mass_scaling_factor
+                        << std::setw(9) << std::setprecision(2)
+                        << r.damping_share << std::setprecision(4);
             std::cout << std::setw(7) << r.mse / 1e6 << error(r.mse_error / 1e6)
                       << " MPa" << std::setw(9) << r.mse_nominal / 1e6 << " MPa"
                       << std::setw(7) << r.cutting_force
@@ -348,6 +385,33 @@ namespace rockcut
       }
 
       /**
+       * mass_scaling.csv and the mass-scaling table of a study over several
+       * multiples; with test output, whether every geometry was compared
+       * from each multiple to the next.
+       */
+      void
+      report_mass_scaling(const RunParameters           &parameters,
+                          const std::vector<CaseResult> &results,
+                          const std::string             &directory)
+      {
+        const double tolerance   = parameters.study.objectivity_tolerance;
+        const auto   comparisons = compare_mass_scaling(results, tolerance);
+        write_mass_scaling_csv(directory + "mass_scaling.csv", comparisons);
+        print_mass_scaling(std::cout,
+                           comparisons,
+                           tolerance,
+                           parameters.output.test_output);
+        const std::size_t n = parameters.study.mass_scaling_factors.size();
+        if (parameters.output.test_output)
+          std::cout << "check every geometry is compared from each multiple "
+                       "to the next: "
+                    << (comparisons.size() == results.size() / n * (n - 1) ?
+                          "OK" :
+                          "FAIL")
+                    << "\n";
+      }
+
+      /**
        * pressure.csv, the pressure table and figure_pressure of a study over
        * several confining pressures.
        */
@@ -390,6 +454,11 @@ namespace rockcut
       const int extra =
         int(c.groove_levels) - int(base.refinement.groove_levels);
       p.refinement.groove_levels = c.groove_levels;
+      if (c.mass_scaling_factor > 0)
+        {
+          p.explicit_solver.target_time_step        = 0;
+          p.explicit_solver.target_time_step_factor = c.mass_scaling_factor;
+        }
       if (base.study.scale_cut_steps)
         p.loading.cut_steps = std::max<unsigned int>(
           1, std::lround(base.loading.cut_steps * std::pow(2.0, extra)));
@@ -406,9 +475,10 @@ namespace rockcut
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm)
     {
-      const std::vector<StudyCase> cases =
-        parameters.study.cases(parameters.refinement.groove_levels,
-                               parameters.boundary.confining_pressure);
+      const std::vector<StudyCase> cases = parameters.study.cases(
+        parameters.refinement.groove_levels,
+        parameters.boundary.confining_pressure,
+        parameters.explicit_solver.target_time_step_factor);
       const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank     = Utilities::MPI::this_mpi_process(comm);
       const unsigned int per_case = parameters.study.ranks_per_case == 0 ?
@@ -480,6 +550,8 @@ namespace rockcut
           print_table(parameters, results);
           if (parameters.study.groove_levels.size() > 1)
             report_objectivity(parameters, results, directory);
+          if (parameters.study.mass_scaling_factors.size() > 1)
+            report_mass_scaling(parameters, results, directory);
           if (parameters.study.confining_pressures.size() > 1)
             report_pressures(parameters, results, directory);
           std::vector<postprocess::StudyPoint> points;

@@ -48,8 +48,10 @@ namespace rockcut
     } // namespace
 
     std::vector<StudyCase>
-    ParametricStudyParameters::cases(const unsigned int base_groove_levels,
-                                     const double       base_pressure) const
+    ParametricStudyParameters::cases(
+      const unsigned int base_groove_levels,
+      const double       base_pressure,
+      const double       base_mass_scaling_factor) const
     {
       std::vector<std::pair<double, double>> geometries;
       if (case_list == CaseList::pairs)
@@ -65,13 +67,19 @@ namespace rockcut
       const std::vector<unsigned int> levels =
         groove_levels.empty() ? std::vector<unsigned int>{base_groove_levels} :
                                 groove_levels;
-      // Each geometry at every pressure, and each of those at every level:
-      // the levels of a geometry and pressure in a row.
+      const std::vector<double> factors =
+        mass_scaling_factors.empty() ?
+          std::vector<double>{base_mass_scaling_factor} :
+          mass_scaling_factors;
+      // Each geometry at every pressure, each of those at every level and
+      // each of those at every multiple: the levels (or the multiples) of a
+      // geometry and pressure in a row.
       std::vector<StudyCase> list;
       for (const auto &[chamfer, back_rake] : geometries)
         for (const double pressure : pressures)
           for (const unsigned int level : levels)
-            list.push_back({chamfer, back_rake, level, pressure});
+            for (const double factor : factors)
+              list.push_back({chamfer, back_rake, level, pressure, factor});
       return list;
     }
 
@@ -162,6 +170,26 @@ namespace rockcut
         "compared in objectivity.csv (changes of the MSE, Fc and Fn with "
         "their standard errors from the mesh placements). Empty: the base "
         "run's level only. No unit.");
+      declare_entry(
+        prm,
+        "Mass scaling factors",
+        "",
+        Patterns::List(
+          units::QuantityPattern(units::Quantity::dimensionless, 0, 1e4),
+          0,
+          20,
+          ","),
+        "Mass-scaling multiples at which every geometry runs, a "
+        "comma-separated list of strictly decreasing numbers above 0 (e.g. "
+        "'35, 17.5, 8.75'); each replaces 'Solver/Explicit/Target time step "
+        "factor' of the base run (and sets its 'Target time step' to 0). "
+        "With two or more, successive multiples of each geometry are "
+        "compared in mass_scaling.csv: a cut converged in the mass scaling "
+        "changes its MSE by less than 'Objectivity tolerance' when the "
+        "multiple is lowered (the added density of the smallest cells falls "
+        "with its square, and 1 adds none). Explicit runs only; not "
+        "together with 'Groove refinement levels'. Empty: the base run's "
+        "mass scaling only. Dimensionless.");
       declare_entry(prm,
                     "Scale cut steps",
                     "true",
@@ -214,6 +242,11 @@ namespace rockcut
            Utilities::split_string_list(prm.get("Groove refinement levels"),
                                         ','))
         groove_levels.push_back(Utilities::string_to_int(item));
+      mass_scaling_factors.clear();
+      for (const std::string &item :
+           Utilities::split_string_list(prm.get("Mass scaling factors"), ','))
+        mass_scaling_factors.push_back(
+          units::parse_quantity(item, units::Quantity::dimensionless));
       scale_cut_steps       = prm.get_bool("Scale cut steps");
       objectivity_tolerance = prm.get_double("Objectivity tolerance") / 100;
       prm.leave_subsection();
@@ -223,6 +256,17 @@ namespace rockcut
                 "the levels must increase strictly (e.g. '2, 3'); got " +
                   std::to_string(groove_levels[i - 1]) + " before " +
                   std::to_string(groove_levels[i]));
+      for (unsigned int i = 0; i < mass_scaling_factors.size(); ++i)
+        require(mass_scaling_factors[i] > 0 &&
+                  (i == 0 ||
+                   mass_scaling_factors[i] < mass_scaling_factors[i - 1]),
+                "Parametric study/Mass scaling factors",
+                "the multiples must be above 0 and decrease strictly (e.g. "
+                "'35, 17.5, 8.75')");
+      require(mass_scaling_factors.empty() || groove_levels.empty(),
+              "Parametric study/Mass scaling factors",
+              "give either it or 'Groove refinement levels', not both (a "
+              "study converges in one of the two at a time)");
       for (unsigned int i = 0; i < confining_pressures.size(); ++i)
         for (unsigned int j = 0; j < i; ++j)
           require(std::abs(confining_pressures[i] - confining_pressures[j]) >

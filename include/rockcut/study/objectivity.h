@@ -25,6 +25,27 @@ namespace rockcut
                     const double b,
                     const double error_b);
 
+    /** The changes from one case to another, with standard errors. */
+    struct CaseChanges
+    {
+      /** Changes (fractions) of the MSE, nominal MSE, Fc and Fn. */
+      std::pair<double, double> mse, mse_nominal, cutting_force, normal_force;
+    };
+
+    /**
+     * The changes from @p a to @p b (relative_change() of each mean with
+     * its standard error; the nominal MSE carries no error).
+     */
+    CaseChanges
+    case_changes(const CaseResult &a, const CaseResult &b);
+
+    /**
+     * A change @p v as a percentage for a table, "-30.0 +-  1.4 %", without
+     * the error unless @p errors.
+     */
+    std::string
+    format_change(const std::pair<double, double> &v, const bool errors);
+
     /**
      * "objective" when |change| + 2 error < tolerance, "not objective" when
      * |change| - 2 error > tolerance, "undecided" otherwise (also where the

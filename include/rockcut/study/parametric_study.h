@@ -6,6 +6,7 @@
 
 #include <rockcut/parameters/run_parameters.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ namespace rockcut
        * placements (0 with one placement).
        */
       double mse_error = 0, cutting_force_error = 0, normal_force_error = 0;
+      /**
+       * The local and mass damping's work over the cutter work of the
+       * explicit run (its numerical dissipation; the mean over the
+       * placements; NaN for a quasi-static run).
+       */
+      double damping_share = std::numeric_limits<double>::quiet_NaN();
       /** Number of mesh placements averaged. */
       unsigned int n_placements = 1;
       /** Degrees of freedom (the mean over the placements). */
@@ -42,7 +49,8 @@ namespace rockcut
     /**
      * The parameters of one cutting run of a study: @p base with the case's
      * chamfer, back-rake, groove level and confining pressure (the geostatic
-     * initial stress follows the pressure), the cut steps scaled to the
+     * initial stress follows the pressure), its mass-scaling multiple if it
+     * has one (in place of the base's target step), the cut steps scaled to the
      * level if 'Scale cut steps' is set, its output in @p directory
      * without screen output, and for placement @p k of @p n_placements > 1
      * a coarse mesh line k/N of a groove cell below the depth of cut.
@@ -63,7 +71,8 @@ namespace rockcut
      * 0 writes study.csv, window_samples.csv per case and the figures. Every
      * rank returns all results. With 'Groove refinement levels' listing two
      * or more levels, rank 0 also writes objectivity.csv (see
-     * compare_levels()).
+     * compare_levels()), with 'Mass scaling factors' listing two or more
+     * multiples mass_scaling.csv (see compare_mass_scaling()).
      */
     std::vector<CaseResult>
     run_parametric_study(const RunParameters &parameters, const MPI_Comm comm);

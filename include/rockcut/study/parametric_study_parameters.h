@@ -36,6 +36,12 @@ namespace rockcut
       unsigned int groove_levels = 0;
       /** Confining pressure of the case in Pa (compressive positive). */
       double confining_pressure = 0;
+      /**
+       * 'Solver/Explicit/Target time step factor' of the case (the
+       * multiple of the mesh's stable step that the mass scaling targets;
+       * 0: the base run's mass scaling as it is).
+       */
+      double mass_scaling_factor = 0;
     };
 
     /**
@@ -69,6 +75,13 @@ namespace rockcut
        */
       std::vector<unsigned int> groove_levels;
       /**
+       * Mass-scaling multiples ('Solver/Explicit/Target time step factor')
+       * to run every geometry at, decreasing (empty: the base run's mass
+       * scaling only); successive multiples are compared for convergence
+       * in the mass scaling.
+       */
+      std::vector<double> mass_scaling_factors;
+      /**
        * Whether a case at groove level L gets the base's cut steps times
        * 2^(L - base level), the same step per groove cell.
        */
@@ -81,14 +94,17 @@ namespace rockcut
 
       /**
        * The cases, in order: for each geometry (chamfer and back-rake) each
-       * pressure, and for each pressure each groove level, so that the
-       * levels of one geometry and pressure are in a row. Without a list of
-       * groove levels every case has the base run's @p base_groove_levels,
-       * without a list of pressures the base run's @p base_pressure (Pa).
+       * pressure, for each pressure each groove level, and for each level
+       * each mass-scaling multiple, so that the levels (or the multiples) of
+       * one geometry and pressure are in a row. Without a list of groove
+       * levels every case has the base run's @p base_groove_levels, without
+       * a list of pressures the base run's @p base_pressure (Pa), without a
+       * list of multiples the base run's @p base_mass_scaling_factor.
        */
       std::vector<StudyCase>
       cases(const unsigned int base_groove_levels,
-            const double       base_pressure) const;
+            const double       base_pressure,
+            const double       base_mass_scaling_factor = 0) const;
 
       /** Declare the entries of subsection "Parametric study". */
       static void
