@@ -1,5 +1,4 @@
 #include <rockcut/study/mass_scaling_convergence.h>
-#include <rockcut/study/objectivity.h>
 
 #include <cmath>
 #include <fstream>
@@ -19,21 +18,15 @@ namespace rockcut
         {
           const CaseResult &a = results[i - 1], &b = results[i];
           const StudyCase  &ca = a.configuration, &cb = b.configuration;
-          if (ca.chamfer_size != cb.chamfer_size ||
-              ca.back_rake_angle != cb.back_rake_angle ||
-              ca.confining_pressure != cb.confining_pressure ||
+          if (!same_geometry_and_pressure(ca, cb) ||
               ca.groove_levels != cb.groove_levels ||
               !(cb.mass_scaling_factor < ca.mass_scaling_factor) ||
               a.status != "ok" || b.status != "ok")
             continue;
           MassScalingComparison c;
-          c.heavier                 = a;
-          c.lighter                 = b;
-          const CaseChanges changes = case_changes(a, b);
-          c.mse                     = changes.mse;
-          c.mse_nominal             = changes.mse_nominal;
-          c.cutting_force           = changes.cutting_force;
-          c.normal_force            = changes.normal_force;
+          static_cast<CaseChanges &>(c) = case_changes(a, b);
+          c.heavier                     = a;
+          c.lighter                     = b;
           const std::string v =
             objectivity_verdict(c.mse.first, c.mse.second, tolerance);
           c.verdict = v == "objective"     ? "converged" :
@@ -67,10 +60,7 @@ namespace rockcut
               << c.lighter.configuration.mass_scaling_factor << ','
               << c.lighter.n_placements << ',' << c.heavier.mse / 1e6 << ','
               << c.lighter.mse / 1e6;
-          out << ',' << 100 * c.mse.first << ',' << 100 * c.mse.second << ','
-              << 100 * c.mse_nominal.first;
-          for (const auto *change : {&c.cutting_force, &c.normal_force})
-            out << ',' << 100 * change->first << ',' << 100 * change->second;
+          write_changes(out, c);
           out << ',' << c.heavier.damping_share << ','
               << c.lighter.damping_share << ',' << c.verdict << '\n';
         }
@@ -92,14 +82,9 @@ namespace rockcut
       for (const MassScalingComparison &c : comparisons)
         {
           // One cut per multiple has no standard error to print.
-          const bool errors  = c.lighter.n_placements > 1;
-          const auto percent = [errors](const std::pair<double, double> &v) {
-            return format_change(v, errors);
-          };
-          const StudyCase   &g = c.heavier.configuration;
-          std::ostringstream nominal, shares;
-          nominal << std::fixed << std::setprecision(1) << std::setw(6)
-                  << 100 * c.mse_nominal.first << " %";
+          const bool         errors = c.lighter.n_placements > 1;
+          const StudyCase   &g      = c.heavier.configuration;
+          std::ostringstream shares;
           shares << std::fixed << std::setprecision(3) << std::setw(7)
                  << c.heavier.damping_share << " ->" << std::setw(6)
                  << c.lighter.damping_share;
@@ -107,9 +92,7 @@ namespace rockcut
               << " in" << std::setw(7) << g.back_rake_angle * 180 / M_PI
               << " deg" << std::setw(7) << g.mass_scaling_factor << " -> "
               << std::setw(5) << c.lighter.configuration.mass_scaling_factor
-              << "  " << percent(c.mse) << "  " << std::setw(12)
-              << nominal.str() << "  " << percent(c.cutting_force) << "  "
-              << percent(c.normal_force) << "  " << shares.str();
+              << "  " << format_changes(c, errors) << "  " << shares.str();
           if (!test_output)
             out << "  " << c.verdict;
           out << "\n";

@@ -56,6 +56,35 @@ namespace rockcut
     }
 
     std::string
+    format_changes(const CaseChanges &c, const bool errors)
+    {
+      std::ostringstream nominal, s;
+      nominal << std::fixed << std::setprecision(1) << std::setw(6)
+              << 100 * c.mse_nominal.first << " %";
+      s << format_change(c.mse, errors) << "  " << std::setw(12)
+        << nominal.str() << "  " << format_change(c.cutting_force, errors)
+        << "  " << format_change(c.normal_force, errors);
+      return s.str();
+    }
+
+    void
+    write_changes(std::ostream &out, const CaseChanges &c)
+    {
+      out << ',' << 100 * c.mse.first << ',' << 100 * c.mse.second << ','
+          << 100 * c.mse_nominal.first;
+      for (const auto *change : {&c.cutting_force, &c.normal_force})
+        out << ',' << 100 * change->first << ',' << 100 * change->second;
+    }
+
+    bool
+    same_geometry_and_pressure(const StudyCase &a, const StudyCase &b)
+    {
+      return a.chamfer_size == b.chamfer_size &&
+             a.back_rake_angle == b.back_rake_angle &&
+             a.confining_pressure == b.confining_pressure;
+    }
+
+    std::string
     objectivity_verdict(const double change,
                         const double error,
                         const double tolerance)
@@ -78,21 +107,15 @@ namespace rockcut
         {
           const CaseResult &a = results[i - 1], &b = results[i];
           const StudyCase  &ca = a.configuration, &cb = b.configuration;
-          if (ca.chamfer_size != cb.chamfer_size ||
-              ca.back_rake_angle != cb.back_rake_angle ||
-              ca.confining_pressure != cb.confining_pressure ||
+          if (!same_geometry_and_pressure(ca, cb) ||
               ca.mass_scaling_factor != cb.mass_scaling_factor ||
               ca.groove_levels >= cb.groove_levels || a.status != "ok" ||
               b.status != "ok")
             continue;
           LevelComparison c;
-          c.coarse                  = a;
-          c.fine                    = b;
-          const CaseChanges changes = case_changes(a, b);
-          c.mse                     = changes.mse;
-          c.mse_nominal             = changes.mse_nominal;
-          c.cutting_force           = changes.cutting_force;
-          c.normal_force            = changes.normal_force;
+          static_cast<CaseChanges &>(c) = case_changes(a, b);
+          c.coarse                      = a;
+          c.fine                        = b;
           c.verdict = objectivity_verdict(c.mse.first, c.mse.second, tolerance);
           comparisons.push_back(c);
         }
@@ -119,10 +142,7 @@ namespace rockcut
               << ',' << c.coarse.n_dofs << ',' << c.fine.n_dofs << ','
               << c.fine.n_placements << ',' << c.coarse.mse / 1e6 << ','
               << c.fine.mse / 1e6;
-          out << ',' << 100 * c.mse.first << ',' << 100 * c.mse.second << ','
-              << 100 * c.mse_nominal.first;
-          for (const auto *change : {&c.cutting_force, &c.normal_force})
-            out << ',' << 100 * change->first << ',' << 100 * change->second;
+          write_changes(out, c);
           out << ',' << c.verdict << ',' << g.confining_pressure << '\n';
         }
     }
@@ -151,21 +171,13 @@ namespace rockcut
       for (const LevelComparison &c : comparisons)
         {
           // One cut per level has no standard error to print.
-          const bool errors  = c.fine.n_placements > 1;
-          const auto percent = [errors](const std::pair<double, double> &v) {
-            return format_change(v, errors);
-          };
-          const StudyCase   &g = c.coarse.configuration;
-          std::ostringstream nominal;
-          nominal << std::fixed << std::setprecision(1) << std::setw(6)
-                  << 100 * c.mse_nominal.first << " %";
+          const bool       errors = c.fine.n_placements > 1;
+          const StudyCase &g      = c.coarse.configuration;
           out << std::setprecision(4) << std::setw(5) << g.chamfer_size / 0.0254
               << " in" << std::setw(7) << g.back_rake_angle * 180 / M_PI
               << " deg" << std::setw(5) << g.groove_levels << " -> "
               << std::setw(2) << c.fine.configuration.groove_levels << "  "
-              << percent(c.mse) << "  " << std::setw(12) << nominal.str()
-              << "  " << percent(c.cutting_force) << "  "
-              << percent(c.normal_force);
+              << format_changes(c, errors);
           if (several_pressures)
             out << "  at " << g.confining_pressure / psi << " psi";
           if (!test_output)

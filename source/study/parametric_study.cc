@@ -356,6 +356,23 @@ namespace rockcut
       }
 
       /**
+       * The test line that every geometry was compared from each @p what
+       * (level, multiple) to the next: @p n_compared pairs of @p n_results
+       * cases, @p n of each geometry in a row.
+       */
+      void
+      print_all_compared(const std::string &what,
+                         const std::size_t  n_compared,
+                         const std::size_t  n_results,
+                         const std::size_t  n)
+      {
+        std::cout << "check every geometry is compared from each " << what
+                  << " to the next: "
+                  << (n_compared == n_results / n * (n - 1) ? "OK" : "FAIL")
+                  << "\n";
+      }
+
+      /**
        * objectivity.csv and the objectivity table of a study over several
        * groove levels; with test output, whether every geometry was
        * compared from each level to the next (a case that failed leaves its
@@ -373,15 +390,11 @@ namespace rockcut
                           comparisons,
                           tolerance,
                           parameters.output.test_output);
-        const std::size_t n_levels = parameters.study.groove_levels.size();
         if (parameters.output.test_output)
-          std::cout << "check every geometry is compared from each level to "
-                       "the next: "
-                    << (comparisons.size() ==
-                            results.size() / n_levels * (n_levels - 1) ?
-                          "OK" :
-                          "FAIL")
-                    << "\n";
+          print_all_compared("level",
+                             comparisons.size(),
+                             results.size(),
+                             parameters.study.groove_levels.size());
       }
 
       /**
@@ -401,14 +414,11 @@ namespace rockcut
                            comparisons,
                            tolerance,
                            parameters.output.test_output);
-        const std::size_t n = parameters.study.mass_scaling_factors.size();
         if (parameters.output.test_output)
-          std::cout << "check every geometry is compared from each multiple "
-                       "to the next: "
-                    << (comparisons.size() == results.size() / n * (n - 1) ?
-                          "OK" :
-                          "FAIL")
-                    << "\n";
+          print_all_compared("multiple",
+                             comparisons.size(),
+                             results.size(),
+                             parameters.study.mass_scaling_factors.size());
       }
 
       /**

@@ -3,6 +3,7 @@
 #ifndef rockcut_study_mass_scaling_convergence_h
 #define rockcut_study_mass_scaling_convergence_h
 
+#include <rockcut/study/objectivity.h>
 #include <rockcut/study/parametric_study.h>
 
 #include <ostream>
@@ -19,15 +20,13 @@ namespace rockcut
      * heavier cut (the larger multiple, the more added density) and the
      * lighter one, nearer the physical inertia.
      */
-    struct MassScalingComparison
+    struct MassScalingComparison : CaseChanges
     {
-      /** The case at the larger and at the smaller multiple. */
-      CaseResult heavier, lighter;
       /**
-       * Changes (fractions) from the heavier to the lighter cut, with
-       * standard errors (relative_change()).
+       * The case at the larger and at the smaller multiple (the changes go
+       * from the heavier to the lighter cut).
        */
-      std::pair<double, double> mse, mse_nominal, cutting_force, normal_force;
+      CaseResult heavier, lighter;
       /**
        * "converged" when |change| + 2 error of the MSE is below the
        * tolerance, "not converged" when |change| - 2 error is above it,

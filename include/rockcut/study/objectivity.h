@@ -47,6 +47,28 @@ namespace rockcut
     format_change(const std::pair<double, double> &v, const bool errors);
 
     /**
+     * The table columns of @p c: the MSE change, the nominal MSE change and
+     * the Fc and Fn changes, in percent (format_change()).
+     */
+    std::string
+    format_changes(const CaseChanges &c, const bool errors);
+
+    /**
+     * The CSV columns of @p c, each after a comma: the MSE change and its
+     * error, the nominal MSE change, the Fc and Fn changes and their
+     * errors, in percent.
+     */
+    void
+    write_changes(std::ostream &out, const CaseChanges &c);
+
+    /**
+     * Whether two cases have the same chamfer, back-rake and confining
+     * pressure (a study compares a geometry only with itself).
+     */
+    bool
+    same_geometry_and_pressure(const StudyCase &a, const StudyCase &b);
+
+    /**
      * "objective" when |change| + 2 error < tolerance, "not objective" when
      * |change| - 2 error > tolerance, "undecided" otherwise (also where the
      * change is not finite). All three are fractions.
@@ -57,12 +79,11 @@ namespace rockcut
                         const double tolerance);
 
     /** One geometry at two successive groove levels of a study. */
-    struct LevelComparison
+    struct LevelComparison : CaseChanges
     {
-      /** The coarser and the finer case. */
+      /** The coarser and the finer case (the changes go from one to the other).
+       */
       CaseResult coarse, fine;
-      /** Changes (fractions) from coarse to fine, with standard errors. */
-      std::pair<double, double> mse, mse_nominal, cutting_force, normal_force;
       /** objectivity_verdict() of the MSE change. */
       std::string verdict;
     };
