@@ -40,18 +40,6 @@ namespace
   constexpr double dt_k   = 1e-7;
   constexpr double f      = 0.125;
 
-  /** A 1 mm cylinder obstacle. */
-  std::unique_ptr<geometry::Obstacle<2>>
-  cylinder()
-  {
-    const RunParameters p = read_run_parameters_from_string(R"(
-subsection Obstacle
-  set Type = sphere
-  set Sphere radius = 1 mm
-end
-)");
-    return geometry::make_obstacle<2>(p.obstacle, p.cutter);
-  }
 
   /** The contact values with damping ratio @p zeta and friction @p mu. */
   explicit_dynamics::ParticleContactParameters
@@ -87,7 +75,7 @@ end
       MPI_COMM_WORLD, 1e-3, 5e-4, 4, 2, [](const auto &, auto &) {});
     explicit_dynamics::DofLayout<2> layout(*model);
     Particles particles(*model, layout, {}, BoundingBox<2>(), law(zeta, mu));
-    auto      obstacle = cylinder();
+    auto      obstacle = rockcut_tests::cylinder_obstacle();
     // Put the cylinder 0.001 r from the disc's surface (the disc slides
     // little along it before it meets it), then start the disc.
     Particles::Particle p;
@@ -194,7 +182,7 @@ end
     p.mass   = mass;
     p.radius = radius;
     particles.insert(p);
-    auto         obstacle = cylinder();
+    auto         obstacle = rockcut_tests::cylinder_obstacle();
     Tensor<1, 2> far;
     far[1] = 1;
     obstacle->set_translation(far);

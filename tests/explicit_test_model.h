@@ -9,6 +9,7 @@
 #include <deal.II/grid/grid_generator.h>
 
 #include <rockcut/explicit/explicit_dynamics.h>
+#include <rockcut/geometry/obstacle_setup.h>
 #include <rockcut/material/rock_material.h>
 #include <rockcut/parameters/run_parameters.h>
 #include <rockcut/solver/fe_model.h>
@@ -260,6 +261,23 @@ end
               }
         }
     return points;
+  }
+
+  /**
+   * A rigid 1 mm cylinder (the obstacle type sphere in 2D) at the origin,
+   * for the tests of the crushed particles.
+   */
+  inline std::unique_ptr<rockcut::geometry::Obstacle<2>>
+  cylinder_obstacle()
+  {
+    const rockcut::RunParameters p =
+      rockcut::read_run_parameters_from_string(R"(
+subsection Obstacle
+  set Type = sphere
+  set Sphere radius = 1 mm
+end
+)");
+    return rockcut::geometry::make_obstacle<2>(p.obstacle, p.cutter);
   }
 } // namespace rockcut_tests
 

@@ -24,8 +24,15 @@ namespace rockcut
         return n;
       }
 
+      /**
+       * The seal's width between two discs over the smaller radius: the
+       * facet 2 r/sqrt(3) that two neighbours of a hexagonal packing
+       * share.
+       */
+      const double pair_seal = 2 / std::sqrt(3.0);
+
       /** The values of a particle, for the exchange between ranks. */
-      constexpr unsigned int n_values = 6;
+      constexpr unsigned int n_values = 7;
     } // namespace
 
     template <int dim>
@@ -143,12 +150,24 @@ namespace rockcut
             return 0;
           radius = std::min(radius, std::abs((p.x - a) * n) / length);
         }
-      radius = std::min(radius, obstacle.signed_distance(p.x));
+      // The cell's current area: half the cross product of its diagonals.
+      const Tensor<1, dim> d03 = x[3] - x[0], d12 = x[2] - x[1];
+      const double area = 0.5 * std::abs(d03[0] * d12[1] - d03[1] * d12[0]);
+      const double to_cutter = obstacle.signed_distance(p.x);
+      if (parameters.area_fraction > 0)
+        // The crushed rock keeps its area as a packing of the given
+        // fraction; its contacts start unloaded (fresh).
+        radius = to_cutter > 0 ?
+                   std::sqrt(parameters.area_fraction * area / M_PI) :
+                   0.0;
+      else
+        radius = std::min(radius, to_cutter);
       if (!(radius > 0) || !(mass > 0))
         return 0;
       p.mass   = mass;
       p.radius = radius;
       pending.push_back(p);
+      pending_cell_area.push_back(area);
       return 0.5 * mass * p.v.norm_square();
     }
 
@@ -165,10 +184,20 @@ namespace rockcut
     CrushedParticles<dim>::add_created()
     {
       std::vector<double> local;
-      for (const Particle &p : pending)
-        local.insert(local.end(),
-                     {p.x[0], p.x[1], p.v[0], p.v[1], p.mass, p.radius});
+      for (unsigned int i = 0; i < pending.size(); ++i)
+        {
+          const Particle &p = pending[i];
+          local.insert(local.end(),
+                       {p.x[0],
+                        p.x[1],
+                        p.v[0],
+                        p.v[1],
+                        p.mass,
+                        p.radius,
+                        pending_cell_area[i]});
+        }
       pending.clear();
+      pending_cell_area.clear();
       const std::vector<std::vector<double>> all =
         Utilities::MPI::all_gather(model.comm, local);
       unsigned int added = 0;
@@ -183,12 +212,27 @@ namespace rockcut
               }
             p.mass   = values[k + 4];
             p.radius = values[k + 5];
-            p.id     = created + added;
+            created_disc_area += M_PI * p.radius * p.radius;
+            created_cell_area += values[k + 6];
+            p.id    = created + added;
+            p.fresh = parameters.area_fraction > 0;
             particles.push_back(p);
             ++added;
           }
       created += added;
       return added;
+    }
+
+    template <int dim>
+    double
+    CrushedParticles<dim>::key_rest(const ContactKey &key,
+                                    const double      delta,
+                                    const bool        fresh) const
+    {
+      const auto old = history.find(key);
+      return old != history.end() ? std::min(old->second.rest, delta) :
+             fresh                ? delta :
+                                    0.0;
     }
 
     template <int dim>
@@ -200,10 +244,14 @@ namespace rockcut
                                       const double          m_eff,
                                       const double          mu,
                                       const ContactKey     &key,
+                                      const double          seal_width,
+                                      const double          rest,
                                       ParticleTotals<dim>  &totals)
     {
       PairForce    f;
-      const double spring = k * delta;
+      const auto   old     = history.find(key);
+      const double overlap = std::max(0.0, delta - rest);
+      const double spring  = k * overlap;
       const double dashpot =
         2 * parameters.damping_ratio * std::sqrt(k * m_eff);
       const double normal = std::max(0.0, spring - dashpot * (w * n));
@@ -211,14 +259,13 @@ namespace rockcut
       // the last one turned into the current tangent plane (its length
       // kept), plus the slip of the step just taken.
       Tensor<1, dim> xi;
-      const auto     old = history.find(key);
       if (old != history.end())
         {
-          const Tensor<1, dim> in_plane =
-            old->second.first - (old->second.first * n) * n;
-          const double length = in_plane.norm();
+          const Tensor<1, dim> &xi_old   = old->second.xi;
+          const Tensor<1, dim>  in_plane = xi_old - (xi_old * n) * n;
+          const double          length   = in_plane.norm();
           if (length > 0)
-            xi = (old->second.first.norm() / length) * in_plane;
+            xi = (xi_old.norm() / length) * in_plane;
         }
       const Tensor<1, dim> before = -k * xi;
       xi += step * (w - (w * n) * n);
@@ -236,10 +283,22 @@ namespace rockcut
           totals.slip_dissipation +=
             0.5 * (before + friction) * (trial_force - friction) / k;
         }
-      next_history[key] = {xi, k};
+      next_history[key] = {xi, k, rest};
       f.total           = normal * n + friction;
       f.dissipative     = (normal - spring) * n;
-      f.spring_energy   = 0.5 * k * (delta * delta + xi.norm_square());
+      f.spring_energy   = 0.5 * k * (overlap * overlap + xi.norm_square());
+      const double full = mud_pressure * seal_width;
+      if (full > 0)
+        {
+          // The seal: min(p w, 2 k delta), pulling the parties together.
+          const double reach = full / (2 * k);
+          f.total -= std::min(full, 2 * k * overlap) * n;
+          f.seal_energy = overlap <= reach ?
+                            -k * overlap * overlap :
+                            -k * reach * reach - full * (overlap - reach);
+          f.spring_energy += f.seal_energy;
+          totals.seal_energy += f.seal_energy;
+        }
       return f;
     }
 
@@ -303,14 +362,19 @@ namespace rockcut
     {
       const double    m   = std::min(p.mass, c.mass);
       const double    k_n = parameters.stiffness * m / (pass.dt_k * pass.dt_k);
-      const PairForce f   = pair_force(p.radius - c.distance,
-                                     c.normal,
-                                     p.v - face_velocity(*c.face, c.s, pass.v),
-                                     k_n,
-                                     p.mass * c.mass / (p.mass + c.mass),
-                                     parameters.rock_friction,
-                                     c.key,
-                                     pass.totals);
+      const PairForce f =
+        pair_force(p.radius - c.distance,
+                   c.normal,
+                   p.v - face_velocity(*c.face, c.s, pass.v),
+                   k_n,
+                   p.mass * c.mass / (p.mass + c.mass),
+                   parameters.rock_friction,
+                   c.key,
+                   2 * p.radius,
+                   p.fresh ? p.radius - c.distance : p.rock_rest,
+                   pass.totals);
+      double &deepest = pass.deepest[pass.index];
+      deepest         = std::max(deepest, p.radius - c.distance);
       on.force += f.total;
       on.dissipative += f.dissipative;
       pass.totals.spring_energy += f.spring_energy;
@@ -427,14 +491,17 @@ namespace rockcut
           const double delta = p.radius - hit.signed_distance;
           if (!(delta > 0))
             continue;
-          const PairForce f = pair_force(delta,
-                                         hit.normal,
-                                         p.v - cutter_velocity,
-                                         2 * k_factor * p.mass,
-                                         p.mass,
-                                         parameters.cutter_friction,
-                                         ContactKey{0, p.id, 0},
-                                         totals);
+          const PairForce f =
+            pair_force(delta,
+                       hit.normal,
+                       p.v - cutter_velocity,
+                       2 * k_factor * p.mass,
+                       p.mass,
+                       parameters.cutter_friction,
+                       ContactKey{0, p.id, 0},
+                       2 * p.radius,
+                       key_rest(ContactKey{0, p.id, 0}, delta, p.fresh),
+                       totals);
           on[i].force += f.total;
           on[i].dissipative += f.dissipative;
           totals.cutter_force += f.total;
@@ -456,14 +523,19 @@ namespace rockcut
             if (!(distance < reach) || !(distance > 0))
               continue;
             const double    m = std::min(a.mass, b.mass);
-            const PairForce f = pair_force(reach - distance,
-                                           d / distance,
-                                           a.v - b.v,
-                                           k_factor * m,
-                                           a.mass * b.mass / (a.mass + b.mass),
-                                           parameters.rock_friction,
-                                           ContactKey{3, a.id, b.id},
-                                           totals);
+            const PairForce f =
+              pair_force(reach - distance,
+                         d / distance,
+                         a.v - b.v,
+                         k_factor * m,
+                         a.mass * b.mass / (a.mass + b.mass),
+                         parameters.rock_friction,
+                         ContactKey{3, a.id, b.id},
+                         pair_seal * std::min(a.radius, b.radius),
+                         key_rest(ContactKey{3, a.id, b.id},
+                                  reach - distance,
+                                  a.fresh || b.fresh),
+                         totals);
             on[i].force += f.total;
             on[i].dissipative += f.dissipative;
             on[j].force -= f.total;
@@ -488,9 +560,21 @@ namespace rockcut
       step = dt;
       next_history.clear();
       update_face_geometry(u);
-      RockPass pass{u, v, dt_k, totals, force, dissipative};
+      std::vector<double> deepest(particles.size(), 0.0);
+      RockPass pass{u, v, dt_k, totals, force, dissipative, deepest, 0};
       for (unsigned int i = 0; i < particles.size(); ++i)
-        face_contacts(i, on[i], pass);
+        {
+          pass.index = i;
+          face_contacts(i, on[i], pass);
+        }
+      // Each disc's rest overlap against the rock: the deepest rock overlap
+      // of its first evaluation, then lowered to the deepest one.
+      std::vector<double> deepest_all(deepest.size());
+      Utilities::MPI::max(deepest, model.comm, deepest_all);
+      for (unsigned int i = 0; i < particles.size(); ++i)
+        particles[i].rock_rest =
+          particles[i].fresh ? deepest_all[i] :
+                               std::min(particles[i].rock_rest, deepest_all[i]);
       if (Utilities::MPI::this_mpi_process(model.comm) == 0)
         cutter_and_pair_contacts(obstacle, cutter_velocity, dt_k, on, totals);
       // Every rank gets the same sums: the particles stay identical.
@@ -514,9 +598,10 @@ namespace rockcut
       if (dt > 0)
         for (const auto &[key, spring] : history)
           if (next_history.find(key) == next_history.end())
-            totals.slip_dissipation +=
-              0.5 * spring.second * spring.first.norm_square();
+            totals.slip_dissipation += 0.5 * spring.k * spring.xi.norm_square();
       history.swap(next_history);
+      for (Particle &p : particles)
+        p.fresh = false;
       return totals;
     }
 

@@ -304,6 +304,7 @@ namespace rockcut
         last_particles.cutter_dissipative_force;
       if (particles)
         {
+          particles->set_mud_pressure(factor * pressure_load.full_pressure());
           apply_particles(update);
           if (update)
             energy.friction += last_particles.slip_dissipation;
@@ -590,8 +591,9 @@ namespace rockcut
       summary.buried_corner_steps = Utilities::MPI::max(interval_buried, comm);
       if (particles)
         {
-          summary.particles         = particles->n_particles();
-          summary.particles_created = particles->n_created();
+          summary.particles               = particles->n_particles();
+          summary.particles_created       = particles->n_created();
+          summary.particles_area_fraction = particles->area_fraction();
           summary.particles_through_faces =
             Utilities::MPI::max(interval_through, comm);
           interval_through = 0;

@@ -188,6 +188,31 @@ namespace rockcut
           "has no side to leave by and would pile up on the cutter without "
           "bound, where in a real cut it flows round the cutter and away "
           "with the mud. Unit: length.");
+        declare_entry(
+          prm,
+          "Particle area fraction",
+          "0",
+          QuantityPattern(Quantity::dimensionless, 0, 1),
+          "A crushed particle's area as a fraction of the current area of "
+          "the cell it is made of, so that the crushed layer keeps its volume "
+          "as a packing of that density; its contacts then start unloaded at "
+          "the overlaps they have and load only beyond them (doc/explicit.md, "
+          "\"Crushed particles\"). 0: the largest disc about the centroid "
+          "inside the cell and clear of the cutter, which starts without "
+          "overlap and keeps only part of the cell's area. Dimensionless.");
+        declare_entry(
+          prm,
+          "Particle mud pressure",
+          "false",
+          Patterns::Bool(),
+          "Take the crushed layer as sealed against the mud (a layer of low "
+          "permeability over the time of a cut): each contact of a crushed "
+          "particle carries the confining pressure over a width (the disc's "
+          "diameter against the rock and the cutter, 2 r/sqrt(3) between "
+          "discs), as an attraction that its spring balances at rest, so "
+          "that the layer's grains carry the mud pressure as an effective "
+          "stress and their friction holds it (doc/explicit.md, \"Crushed "
+          "particles\"). false: the particles carry no pressure. No unit.");
         declare_entry(prm,
                       "Ramp time",
                       "0.5 ms",
@@ -274,6 +299,9 @@ namespace rockcut
         number("Particle escape height", Quantity::length);
       particle_stiffness =
         number("Particle stiffness factor", Quantity::dimensionless);
+      particle_mud_pressure = prm.get_bool("Particle mud pressure");
+      particle_area_fraction =
+        number("Particle area fraction", Quantity::dimensionless);
       ramp_time        = number("Ramp time", Quantity::time);
       release_time     = number("Release time", Quantity::time);
       output_interval  = prm.get_integer("Output interval");

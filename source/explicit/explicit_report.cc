@@ -249,6 +249,8 @@ namespace rockcut
                                       double(particles_max));
           result.metrics.emplace_back("particle_face_crossings_max",
                                       double(through));
+          result.metrics.emplace_back("crushed_particles_area_fraction",
+                                      records.back().particles_area_fraction);
         }
       add_part_metrics(p, records, result);
       result.checks.push_back(

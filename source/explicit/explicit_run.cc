@@ -91,6 +91,8 @@ namespace rockcut
           contact.cutter_friction = p.contact.friction_coefficient;
           contact.rock_friction   = std::tan(residual);
           contact.escape_height   = p.explicit_solver.particle_escape_height;
+          contact.mud_pressure    = p.explicit_solver.particle_mud_pressure;
+          contact.area_fraction   = p.explicit_solver.particle_area_fraction;
           dynamics.enable_crushed_particles(
             contact,
             p.contact.boundaries,
@@ -282,6 +284,7 @@ namespace rockcut
       x.particles               = interval.particles;
       x.particles_created       = interval.particles_created;
       x.particles_through_faces = interval.particles_through_faces;
+      x.particles_area_fraction = interval.particles_area_fraction;
       if (const CutterPartSorter<dim> *sorter = c.dynamics.cutter_parts())
         for (unsigned int k = 0; k < n_cutter_parts; ++k)
           {

@@ -41,6 +41,17 @@ namespace rockcut
        * groove, m (the original surface is y = 0).
        */
       double escape_height = 0;
+      /**
+       * Whether the mud pressure set by CrushedParticles::set_mud_pressure()
+       * presses the crushed layer together and onto the rock and the
+       * cutter (the seal of each contact, CrushedParticles).
+       */
+      bool mud_pressure = false;
+      /**
+       * The disc's area as a fraction of its cell's current area (0: the
+       * largest disc inside the cell, which starts without overlap).
+       */
+      double area_fraction = 0;
     };
 
     /** What the particles did in one force evaluation (all ranks). */
@@ -60,8 +71,13 @@ namespace rockcut
        * inner side: the disc has gone through the face (should stay 0).
        */
       unsigned int n_through_faces = 0;
-      /** Energy of the normal and stick springs, J (J/m in 2D). */
+      /**
+       * Energy of the normal and stick springs and the seals' potential
+       * (at most 0: minus the mud's work on the layer), J (J/m in 2D).
+       */
       double spring_energy = 0;
+      /** The seals' potential alone, J (J/m in 2D). */
+      double seal_energy = 0;
       /**
        * Energy dissipated by slip on this rank this evaluation: the stick
        * springs' energy lost returning to Coulomb's cone or with their
@@ -107,6 +123,27 @@ namespace rockcut
      *   coefficient: tan of the rock's residual friction angle.
      * - Between particles: discs, the same friction.
      *
+     * With the mud pressure on (ParticleContactParameters::mud_pressure),
+     * the crushed layer is taken as sealed against the mud, as a crushed
+     * layer of low permeability is over the time of a cut (Detournay and
+     * Atkinson 2000): the mud pressure p acts on the layer's outer surface
+     * and the grains carry it as an effective stress. Each contact then
+     * carries a seal, an attraction along the normal of
+     *   s = min(p w, 2 k delta),
+     * which reaches p w at half the overlap k delta = p w at which the
+     * spring balances it; it depends on the overlap alone, so it is
+     * conservative (potential -k delta^2, then -k d^2 - p w (delta - d)
+     * beyond d = p w/(2k), booked with the springs' energy) and it acts on
+     * both parties, so that momentum is kept. The width w is the disc's
+     * diameter against a face, a vertex or the cutter, and 2 r_min/sqrt(3)
+     * between discs (the facet of a hexagonal packing's cells): a packed
+     * layer then carries p onto the rock and has a mean effective stress
+     * of p (derived). The rock under a sealed disc keeps its own pressure
+     * load: there the spring's push and the seal's pull cancel at rest.
+     * Friction sees the spring's force, which at rest carries the seal.
+     * Every particle is taken as reached by the mud, as every eroded cell
+     * is in the explicit pressure load.
+     *
      * The particles are held by every rank alike. A rank computes the
      * contacts of its owned faces and owned vertices, rank 0 the cutter's
      * and the pairs'; the particle forces are summed over the ranks, so the
@@ -138,6 +175,18 @@ namespace rockcut
         unsigned int id = 0;
         /** The force at the integer step and its dissipative part. */
         Tensor<1, dim> force, dissipative;
+        /**
+         * Whether it was made since the last force evaluation: its
+         * contacts then start unloaded at the overlap they have.
+         */
+        bool fresh = false;
+        /**
+         * Its rest overlap against the rock, m: its rock contacts' springs
+         * act on the overlap beyond it (0 but for a disc that started
+         * overlapping the rock; it only falls, to the deepest rock overlap
+         * of each evaluation).
+         */
+        double rock_rest = 0;
       };
 
       /**
@@ -177,6 +226,16 @@ namespace rockcut
        */
       void
       insert(const Particle &particle);
+
+      /**
+       * Place particle @p i at @p x, its contacts' history kept (a test of
+       * the contact law; call with the same values on every rank).
+       */
+      void
+      set_position(const unsigned int i, const Point<dim> &x)
+      {
+        particles.at(i).x = x;
+      }
 
       /**
        * Gather the particles created on every rank since the last call, in
@@ -252,11 +311,34 @@ namespace rockcut
       {
         part_sorter = sorter;
       }
+      /**
+       * The mud pressure @p p (Pa) that the seals carry from now on (with
+       * ParticleContactParameters::mud_pressure; the caller's ramp
+       * included).
+       */
+      void
+      set_mud_pressure(const double p)
+      {
+        mud_pressure = parameters.mud_pressure ? p : 0.0;
+      }
+
       /** The particles made so far. */
       unsigned int
       n_created() const
       {
         return created;
+      }
+
+      /**
+       * The discs' area over the current area of the cells they were made
+       * of, summed over the particles made so far (0: none): the share of
+       * the removed cells' area that the crushed layer keeps.
+       */
+      double
+      area_fraction() const
+      {
+        return created_cell_area > 0 ? created_disc_area / created_cell_area :
+                                       0.0;
       }
 
     private:
@@ -301,13 +383,17 @@ namespace rockcut
       {
         Tensor<1, dim> total, dissipative;
         double         spring_energy = 0;
+        double         seal_energy   = 0;
       };
 
       /**
        * The force on a body at relative velocity @p w (it minus the
        * other) with overlap @p delta along @p n (towards it), stiffness
        * @p k, effective mass @p m_eff and friction @p mu, the stick spring
-       * of contact @p key carried over the step; slip into @p totals.
+       * of contact @p key carried over the step, with the seal of width
+       * @p seal_width (m); slip into @p totals. The spring acts on the
+       * overlap beyond the rest overlap @p rest (key_rest(), or the
+       * particle's rest against the rock).
        */
       PairForce
       pair_force(const double          delta,
@@ -317,7 +403,19 @@ namespace rockcut
                  const double          m_eff,
                  const double          mu,
                  const ContactKey     &key,
+                 const double          seal_width,
+                 const double          rest,
                  ParticleTotals<dim>  &totals);
+
+      /**
+       * The rest overlap of the pair or cutter contact @p key at the
+       * overlap @p delta: its last one lowered to @p delta, or for a new
+       * contact @p delta if a party is @p fresh, else 0.
+       */
+      double
+      key_rest(const ContactKey &key,
+               const double      delta,
+               const bool        fresh) const;
 
       /**
        * The current geometry of every face at the displacement @p u, once
@@ -357,6 +455,10 @@ namespace rockcut
         ParticleTotals<dim> &totals;
         VectorType          &force;
         VectorType          &dissipative;
+        /** Each particle's deepest rock overlap on this rank, m. */
+        std::vector<double> &deepest;
+        /** The particle whose contacts are under way. */
+        unsigned int index;
       };
 
       /**
@@ -432,13 +534,26 @@ namespace rockcut
        * and those of the evaluation under way.
        */
       const CutterPartSorter<dim> *part_sorter = nullptr;
-      std::map<ContactKey, std::pair<Tensor<1, dim>, double>> history,
-        next_history;
+      struct Spring
+      {
+        /** The stick spring's slip, m, and the stiffness, N/m^2 in 2D. */
+        Tensor<1, dim> xi;
+        double         k = 0;
+        /** The rest overlap of the normal spring, m. */
+        double rest = 0;
+      };
+      std::map<ContactKey, Spring> history, next_history;
+      /** The mud pressure the seals carry, Pa (set_mud_pressure()). */
+      double mud_pressure = 0;
       /** The step whose slip the evaluation under way adds, s. */
       double step = 0;
       /** Particles this rank made since the last add_created(). */
       std::vector<Particle> pending;
-      unsigned int          created = 0;
+      /** Their cells' current areas, m^2. */
+      std::vector<double> pending_cell_area;
+      /** The areas of the discs made so far and of their cells, m^2. */
+      double       created_disc_area = 0, created_cell_area = 0;
+      unsigned int created = 0;
     };
   } // namespace explicit_dynamics
 } // namespace rockcut

@@ -76,6 +76,8 @@ namespace rockcut
        * a particle's centre through the face (should stay 0).
        */
       unsigned int particles_through_faces = 0;
+      /** CrushedParticles::area_fraction() at the last step. */
+      double particles_area_fraction = 0;
       /**
        * The mean load parameter of the obstacle over the interval (where
        * the mean force acts; 0 without a motion).

@@ -95,6 +95,16 @@ namespace rockcut
        * particle leaves as debris, m.
        */
       double particle_escape_height = 0;
+      /**
+       * Whether the mud pressure presses the crushed particles together
+       * and onto the rock and the cutter (CrushedParticles' seals).
+       */
+      bool particle_mud_pressure = false;
+      /**
+       * A crushed particle's area as a fraction of its cell's current area
+       * (0: the largest disc inside the cell). Dimensionless, 0 to 1.
+       */
+      double particle_area_fraction = 0;
 
       /**
        * The square of the stable step's factor for contact and local

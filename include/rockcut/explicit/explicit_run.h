@@ -81,6 +81,8 @@ namespace rockcut
       unsigned int particles = 0, particles_created = 0;
       /** Face contacts with a particle through the face (interval max). */
       unsigned int particles_through_faces = 0;
+      /** The discs' area over their cells' (CrushedParticles). */
+      double particles_area_fraction = 0;
     };
 
     /**

@@ -48,6 +48,13 @@ namespace rockcut
             const double      factor,
             VectorType       &force) const;
 
+      /** The full pressure, Pa (apply() scales it by its factor). */
+      double
+      full_pressure() const
+      {
+        return pressure;
+      }
+
       /** Number of exposed faces (or subfaces) held on this rank. */
       unsigned int
       n_faces() const
