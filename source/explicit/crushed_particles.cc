@@ -293,11 +293,11 @@ namespace rockcut
           // The seal: min(p w, 2 k delta), pulling the parties together.
           const double reach = full / (2 * k);
           f.total -= std::min(full, 2 * k * overlap) * n;
-          f.seal_energy = overlap <= reach ?
-                            -k * overlap * overlap :
-                            -k * reach * reach - full * (overlap - reach);
-          f.spring_energy += f.seal_energy;
-          totals.seal_energy += f.seal_energy;
+          const double seal_energy =
+            overlap <= reach ? -k * overlap * overlap :
+                               -k * reach * reach - full * (overlap - reach);
+          f.spring_energy += seal_energy;
+          totals.seal_energy += seal_energy;
         }
       return f;
     }
@@ -568,13 +568,22 @@ namespace rockcut
           face_contacts(i, on[i], pass);
         }
       // Each disc's rest overlap against the rock: the deepest rock overlap
-      // of its first evaluation, then lowered to the deepest one.
-      std::vector<double> deepest_all(deepest.size());
-      Utilities::MPI::max(deepest, model.comm, deepest_all);
-      for (unsigned int i = 0; i < particles.size(); ++i)
-        particles[i].rock_rest =
-          particles[i].fresh ? deepest_all[i] :
-                               std::min(particles[i].rock_rest, deepest_all[i]);
+      // of its first evaluation, then lowered to the deepest one. While no
+      // disc is fresh or has a rest (the inscribed discs) every rest stays
+      // 0 and the collective is skipped; the particles are the same on
+      // every rank, so every rank skips it alike.
+      if (std::any_of(particles.begin(), particles.end(), [](const auto &q) {
+            return q.fresh || q.rock_rest > 0;
+          }))
+        {
+          std::vector<double> deepest_all(deepest.size());
+          Utilities::MPI::max(deepest, model.comm, deepest_all);
+          for (unsigned int i = 0; i < particles.size(); ++i)
+            particles[i].rock_rest =
+              particles[i].fresh ?
+                deepest_all[i] :
+                std::min(particles[i].rock_rest, deepest_all[i]);
+        }
       if (Utilities::MPI::this_mpi_process(model.comm) == 0)
         cutter_and_pair_contacts(obstacle, cutter_velocity, dt_k, on, totals);
       // Every rank gets the same sums: the particles stay identical.

@@ -383,7 +383,6 @@ namespace rockcut
       {
         Tensor<1, dim> total, dissipative;
         double         spring_energy = 0;
-        double         seal_energy   = 0;
       };
 
       /**
