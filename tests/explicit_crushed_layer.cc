@@ -23,11 +23,18 @@
 //  - a fresh disc's contact starts unloaded at its overlap, loads with
 //    k times the overlap beyond it (1e-9), and its rest overlap falls with
 //    the overlap: pressed in again from there, it loads from there (1e-9).
+//  - a disc that has gone 0.05 mm through the top face into a cell, when
+//    the cell is removed: the face the removal exposes under it (its left
+//    neighbour's side face, 0.05 mm from its centre) meets it unloaded,
+//    with no spring energy at either of the removal's evaluations, and
+//    pushed further in it loads with k times the push (1e-9); before the
+//    removal its spring held 0.5 k delta^2 (1e-9).
 #include <deal.II/base/mpi.h>
 
 #include <rockcut/explicit/crushed_particles.h>
 #include <rockcut/geometry/obstacle_setup.h>
 
+#include <array>
 #include <cmath>
 
 #include "explicit_test_model.h"
@@ -187,6 +194,32 @@ namespace
     return forces;
   }
 
+  /**
+   * A disc 0.05 mm inside the top row's second cell, right of its left
+   * face, before and after that cell is removed: its spring energy before,
+   * the spring energy of the removal's two evaluations, the disc's x force
+   * then, and that force once it is pushed @p d further left.
+   */
+  std::array<double, 5>
+  exposed_face(const double d)
+  {
+    Block block(false, 0, 0);
+    block.particles->insert(disc(3.0e-4, 4.5e-4));
+    const double before = block.evaluate(0).spring_energy;
+    for (const auto &cell : block.layout->cells())
+      if (cell->center().distance(Point<2>(3.75e-4, 3.75e-4)) < 1e-9)
+        block.model->eroded[cell->active_cell_index()] = 1;
+    VectorType nodal_mass;
+    block.layout->reinit(nodal_mass);
+    nodal_mass = 2 * mass;
+    block.particles->rebuild(nodal_mass);
+    const double first  = block.evaluate(0).spring_energy;
+    const double second = block.evaluate(0).spring_energy;
+    const double force  = block.particles->state()[0].force[0];
+    block.particles->set_position(0, Point<2>(3.0e-4 - d, 4.5e-4));
+    block.evaluate(0);
+    return {before, first, second, force, block.particles->state()[0].force[0]};
+  }
 
   /** The force on a disc pressed delta into the top face, and its energy. */
   std::pair<Tensor<1, 2>, explicit_dynamics::ParticleTotals<2>>
@@ -346,6 +379,22 @@ main(int argc, char **argv)
               std::abs(forces[3]) < 1e-9 * k * d);
     log.check_relative("fresh contact: loads from the lowered rest (1e-9)",
                        forces[4],
+                       k * d,
+                       1e-9);
+  }
+  {
+    const double d       = 1e-3 * radius;
+    const auto   exposed = exposed_face(d);
+    log.check_relative("through a face: its spring holds 0.5 k delta^2",
+                       exposed[0],
+                       0.5 * k * 5e-5 * 5e-5,
+                       1e-9);
+    log.check("removal under a disc: no energy from the exposed face",
+              std::abs(exposed[1]) < 1e-30 && std::abs(exposed[2]) < 1e-30);
+    log.check("removal under a disc: the exposed face is unloaded",
+              std::abs(exposed[3]) < 1e-9 * k * d);
+    log.check_relative("exposed face: k times the push beyond it (1e-9)",
+                       exposed[4],
                        k * d,
                        1e-9);
   }

@@ -58,6 +58,7 @@ namespace rockcut
     CrushedParticles<dim>::rebuild(const VectorType &mass)
     {
       faces.clear();
+      exposed_ids = created;
       visit_surface_cells(
         model,
         layout,
@@ -215,7 +216,7 @@ namespace rockcut
             created_disc_area += M_PI * p.radius * p.radius;
             created_cell_area += values[k + 6];
             p.id    = created + added;
-            p.fresh = parameters.area_fraction > 0;
+            p.fresh = true;
             particles.push_back(p);
             ++added;
           }
@@ -360,21 +361,26 @@ namespace rockcut
                                         Particle          &on,
                                         RockPass          &pass)
     {
-      const double    m   = std::min(p.mass, c.mass);
-      const double    k_n = parameters.stiffness * m / (pass.dt_k * pass.dt_k);
-      const PairForce f =
-        pair_force(p.radius - c.distance,
-                   c.normal,
-                   p.v - face_velocity(*c.face, c.s, pass.v),
-                   k_n,
-                   p.mass * c.mass / (p.mass + c.mass),
-                   parameters.rock_friction,
-                   c.key,
-                   2 * p.radius,
-                   p.fresh ? p.radius - c.distance : p.rock_rest,
-                   pass.totals);
-      double &deepest = pass.deepest[pass.index];
-      deepest         = std::max(deepest, p.radius - c.distance);
+      const double m     = std::min(p.mass, c.mass);
+      const double k_n   = parameters.stiffness * m / (pass.dt_k * pass.dt_k);
+      const double delta = p.radius - c.distance;
+      // A contact the removal just exposed meets the disc unloaded.
+      const bool exposed =
+        p.id < exposed_ids && history.find(c.key) == history.end();
+      if (exposed)
+        pass.exposed[pass.index] = std::max(pass.exposed[pass.index], delta);
+      const PairForce f       = pair_force(delta,
+                                     c.normal,
+                                     p.v - face_velocity(*c.face, c.s, pass.v),
+                                     k_n,
+                                     p.mass * c.mass / (p.mass + c.mass),
+                                     parameters.rock_friction,
+                                     c.key,
+                                     2 * p.radius,
+                                     p.fresh || exposed ? delta : p.rock_rest,
+                                     pass.totals);
+      double         &deepest = pass.deepest[pass.index];
+      deepest                 = std::max(deepest, delta);
       on.force += f.total;
       on.dissipative += f.dissipative;
       pass.totals.spring_energy += f.spring_energy;
@@ -545,6 +551,36 @@ namespace rockcut
     }
 
     template <int dim>
+    void
+    CrushedParticles<dim>::update_rock_rests(std::vector<double>       &deepest,
+                                             const std::vector<double> &exposed)
+    {
+      // Each disc's rest overlap against the rock: the deepest rock overlap
+      // of its first evaluation, then lowered to the deepest one, and
+      // raised to the deepest overlap of the contacts a removal exposed.
+      // While no disc is fresh or has a rest and nothing was exposed,
+      // every rest stays 0 and the collective is skipped; the particles
+      // and the rebuilds are the same on every rank, so every rank skips
+      // it alike.
+      if (exposed_ids == 0 &&
+          std::none_of(particles.begin(), particles.end(), [](const auto &q) {
+            return q.fresh || q.rock_rest > 0;
+          }))
+        return;
+      const unsigned int n = particles.size();
+      deepest.insert(deepest.end(), exposed.begin(), exposed.end());
+      std::vector<double> all(deepest.size());
+      Utilities::MPI::max(deepest, model.comm, all);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          Particle &p = particles[i];
+          p.rock_rest = p.fresh ?
+                          all[i] :
+                          std::max(std::min(p.rock_rest, all[i]), all[n + i]);
+        }
+    }
+
+    template <int dim>
     ParticleTotals<dim>
     CrushedParticles<dim>::apply(const VectorType              &u,
                                  const VectorType              &v,
@@ -561,29 +597,16 @@ namespace rockcut
       next_history.clear();
       update_face_geometry(u);
       std::vector<double> deepest(particles.size(), 0.0);
-      RockPass pass{u, v, dt_k, totals, force, dissipative, deepest, 0};
+      std::vector<double> exposed(particles.size(), 0.0);
+      RockPass            pass{
+        u, v, dt_k, totals, force, dissipative, deepest, exposed, 0};
       for (unsigned int i = 0; i < particles.size(); ++i)
         {
           pass.index = i;
           face_contacts(i, on[i], pass);
         }
-      // Each disc's rest overlap against the rock: the deepest rock overlap
-      // of its first evaluation, then lowered to the deepest one. While no
-      // disc is fresh or has a rest (the inscribed discs) every rest stays
-      // 0 and the collective is skipped; the particles are the same on
-      // every rank, so every rank skips it alike.
-      if (std::any_of(particles.begin(), particles.end(), [](const auto &q) {
-            return q.fresh || q.rock_rest > 0;
-          }))
-        {
-          std::vector<double> deepest_all(deepest.size());
-          Utilities::MPI::max(deepest, model.comm, deepest_all);
-          for (unsigned int i = 0; i < particles.size(); ++i)
-            particles[i].rock_rest =
-              particles[i].fresh ?
-                deepest_all[i] :
-                std::min(particles[i].rock_rest, deepest_all[i]);
-        }
+      update_rock_rests(deepest, exposed);
+      exposed_ids = 0;
       if (Utilities::MPI::this_mpi_process(model.comm) == 0)
         cutter_and_pair_contacts(obstacle, cutter_velocity, dt_k, on, totals);
       // Every rank gets the same sums: the particles stay identical.

@@ -547,7 +547,13 @@ namespace rockcut
       if (corner)
         corner->rebuild();
       if (particles)
-        particles->rebuild(mass);
+        {
+          particles->rebuild(mass);
+          // A first evaluation sets the rest overlaps of the contacts the
+          // removal made (new discs, exposed faces), so that the springs
+          // booked below are those the next step starts from.
+          apply_particles(false);
+        }
       evaluate_forces(false, Tensor<1, dim>());
       if (penalty)
         energy.removed_springs += springs - spring_energy();

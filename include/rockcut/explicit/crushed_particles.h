@@ -92,7 +92,11 @@ namespace rockcut
      * as its nodes carried it) becomes a rigid disc at its current
      * centroid with its mean nodal velocity and the radius r of the largest
      * disc about the centroid inside the cell (and outside the cutter), so
-     * that it starts without overlap. Cells of loose fragments leave as
+     * that it starts clear of the rock and the cutter; every contact of a
+     * new disc (with a disc already there, or any contact of a disc of
+     * ParticleContactParameters::area_fraction) starts unloaded at the
+     * overlap it has, as does a rock contact a removal exposes under a
+     * disc (rebuild()). Cells of loose fragments leave as
      * before. A particle is a rigid, non-rotating disc (its rotation is
      * locked: the interlocking of angular grains) integrated with the
      * same central differences and step as the nodes.
@@ -183,8 +187,9 @@ namespace rockcut
         /**
          * Its rest overlap against the rock, m: its rock contacts' springs
          * act on the overlap beyond it (0 but for a disc that started
-         * overlapping the rock; it only falls, to the deepest rock overlap
-         * of each evaluation).
+         * overlapping the rock, or that a removal exposed rock faces
+         * under; it only falls, to the deepest rock overlap of each
+         * evaluation, but for such an exposure).
          */
         double rock_rest = 0;
       };
@@ -202,7 +207,11 @@ namespace rockcut
       /**
        * Collect the exposed faces near the search box (after erosion) with
        * the nodal masses @p mass (owned and ghost entries) that set their
-       * springs' stiffness until the next rebuild.
+       * springs' stiffness until the next rebuild. The rock contacts the
+       * next evaluation finds of the particles there now that were not
+       * contacts before (faces or vertices a removal exposed under a disc)
+       * start unloaded at the overlap they have: they raise the disc's
+       * rest overlap to it.
        */
       void
       rebuild(const VectorType &mass);
@@ -456,9 +465,25 @@ namespace rockcut
         VectorType          &dissipative;
         /** Each particle's deepest rock overlap on this rank, m. */
         std::vector<double> &deepest;
+        /**
+         * Each particle's deepest overlap, on this rank, with the rock
+         * contacts a removal exposed (0 outside the evaluation after a
+         * rebuild), m.
+         */
+        std::vector<double> &exposed;
         /** The particle whose contacts are under way. */
         unsigned int index;
       };
+
+      /**
+       * Set each particle's rest overlap against the rock from its deepest
+       * rock overlap @p deepest and its deepest overlap with contacts a
+       * removal exposed @p exposed (this rank's; the maxima are taken over
+       * the ranks, and @p deepest is overwritten).
+       */
+      void
+      update_rock_rests(std::vector<double>       &deepest,
+                        const std::vector<double> &exposed);
 
       /**
        * The force of contact @p c on particle @p p (into @p on, the
@@ -546,6 +571,12 @@ namespace rockcut
       double mud_pressure = 0;
       /** The step whose slip the evaluation under way adds, s. */
       double step = 0;
+      /**
+       * After a rebuild, until the next evaluation: the particles with an
+       * id below it were there at the rebuild, and their new rock contacts
+       * are the removal's exposure (rebuild()); 0 otherwise.
+       */
+      unsigned int exposed_ids = 0;
       /** Particles this rank made since the last add_created(). */
       std::vector<Particle> pending;
       /** Their cells' current areas, m^2. */
