@@ -110,13 +110,21 @@ namespace
                                               std::set<types::boundary_id>{3},
                                               box,
                                               law(seals, zeta, area_fraction));
-      VectorType nodal_mass;
-      for (VectorType *x : {&u, &v, &nodal_mass, &force, &dissipative})
+      for (VectorType *x : {&u, &v, &force, &dissipative})
         layout->reinit(*x);
+      rebuild();
+      particles->set_mud_pressure(pressure);
+    }
+
+    /** Collect the exposed faces (after a change of the eroded flags). */
+    void
+    rebuild()
+    {
+      VectorType nodal_mass;
+      layout->reinit(nodal_mass);
       // Nodes of twice the disc's mass: the disc's mass sets k.
       nodal_mass = 2 * mass;
       particles->rebuild(nodal_mass);
-      particles->set_mud_pressure(pressure);
     }
 
     /** One evaluation over the step @p dt (0: static). */
@@ -209,10 +217,7 @@ namespace
     for (const auto &cell : block.layout->cells())
       if (cell->center().distance(Point<2>(3.75e-4, 3.75e-4)) < 1e-9)
         block.model->eroded[cell->active_cell_index()] = 1;
-    VectorType nodal_mass;
-    block.layout->reinit(nodal_mass);
-    nodal_mass = 2 * mass;
-    block.particles->rebuild(nodal_mass);
+    block.rebuild();
     const double first  = block.evaluate(0).spring_energy;
     const double second = block.evaluate(0).spring_energy;
     const double force  = block.particles->state()[0].force[0];
