@@ -32,7 +32,15 @@
 //    slightly different contact histories, 3e-3 of the largest force
 //    apart; the forces must agree within 1e-2 and the eroded volumes as
 //    above (a face contact counted on two ranks, or a disc missing on
-//    one, is of order one);
+//    one, is of order one), with the inscribed discs
+//    (Solver/Explicit/Particle area fraction = 0);
+//  - the same cut with the shipped volume-keeping discs (area fraction
+//    0.82): their denser contacts carry round-off further, and a serial
+//    run whose cutter speed is changed by 1e-13 (relative) erodes the
+//    cut's one or two cells at records more than one apart and parts
+//    from the unchanged run by 3.5e-3 of the largest force, as the two
+//    ranks do (2.7e-3, one cell more), measured on 2026-12-24; only the
+//    forces (1e-2), the steps and the dofs are compared;
 //  - the corner contact, whose springs act on the exposed faces of ghost
 //    cells and whose state passes from rank to rank: a sharp cutter's
 //    corner slid 2 mm, 15 um deep, over an elastic one-row sample (p4est
@@ -124,13 +132,17 @@ main(int argc, char **argv)
                                  "    end\n"
                                  "  end\n"
                                  "end\n";
-  const auto        cut_solver = [](const bool particles) {
+  const auto        cut_solver = [](const bool         particles,
+                             const std::string &area_fraction = "0") {
     return std::string("subsection Solver\n"
                               "  subsection Explicit\n"
                               "    set Local damping = 0\n"
                               "    set Corner contact = false\n"
                               "    set Crushed particles = ") +
            (particles ? "true" : "false") +
+           "\n"
+                  "    set Particle area fraction = " +
+           area_fraction +
            "\n"
                   "  end\n"
                   "end\n";
@@ -141,12 +153,20 @@ main(int argc, char **argv)
     quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(false))),
     1e-3,
     1);
+  rockcut_tests::compare_on_ranks(log,
+                                  "eroding cut with crushed particles",
+                                  quiet(rockcut_tests::explicit_cut(
+                                    "2 m/s", cut_law + cut_solver(true, "0"))),
+                                  1e-2,
+                                  1);
   rockcut_tests::compare_on_ranks(
     log,
-    "eroding cut with crushed particles",
-    quiet(rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(true))),
+    "eroding cut with volume-keeping crushed particles",
+    quiet(
+      rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(true, "0.82"))),
     1e-2,
-    1);
+    1,
+    false);
   rockcut_tests::compare_on_ranks(log,
                                   "corner sliding across the partition",
                                   quiet(sliding_corner()),

@@ -72,15 +72,17 @@ namespace rockcut_tests
    * to @p force_bound relative, and that the eroded volumes agree to 1e-9
    * (each record's volume allowed between the other run's volumes
    * @p volume_lag records before and after) or, if nothing erodes on 1
-   * rank, that nothing erodes on 2; the log line says which. The measured
-   * differences go to stderr, not into the log.
+   * rank, that nothing erodes on 2; the log line says which. With
+   * @p compare_volumes false only the forces, the steps and the dofs are
+   * compared. The measured differences go to stderr, not into the log.
    */
   inline void
   compare_on_ranks(Log                          &log,
                    const std::string            &name,
                    const rockcut::RunParameters &parameters,
                    const double                  force_bound,
-                   const unsigned int            volume_lag = 0)
+                   const unsigned int            volume_lag      = 0,
+                   const bool                    compare_volumes = true)
   {
     using namespace rockcut;
     const solver::RunResult parallel =
@@ -111,7 +113,8 @@ namespace rockcut_tests
                               bound.str() + ")",
                             forces,
                             force_bound);
-            if (!serial.steps.empty() && serial.steps.back().eroded_volume > 0)
+            if (compare_volumes && !serial.steps.empty() &&
+                serial.steps.back().eroded_volume > 0)
               log.check_below(
                 name + ": same eroded volume at every step " +
                   (volume_lag > 0 ? "(within " + std::to_string(volume_lag) +
@@ -121,7 +124,7 @@ namespace rockcut_tests
                   largest_volume_difference(serial, parallel, volume_lag),
                   largest_volume_difference(parallel, serial, volume_lag)),
                 1e-9);
-            else
+            else if (compare_volumes)
               log.check(name + ": nothing erodes on 1 rank, nor on 2",
                         parallel.steps.empty() ||
                           parallel.steps.back().eroded_volume == 0);
