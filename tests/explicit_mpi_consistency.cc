@@ -165,7 +165,7 @@ main(int argc, char **argv)
     quiet(
       rockcut_tests::explicit_cut("2 m/s", cut_law + cut_solver(true, "0.82"))),
     1e-2,
-    1,
+    0,
     false);
   rockcut_tests::compare_on_ranks(log,
                                   "corner sliding across the partition",

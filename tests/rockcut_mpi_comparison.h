@@ -113,21 +113,25 @@ namespace rockcut_tests
                               bound.str() + ")",
                             forces,
                             force_bound);
-            if (compare_volumes && !serial.steps.empty() &&
-                serial.steps.back().eroded_volume > 0)
-              log.check_below(
-                name + ": same eroded volume at every step " +
-                  (volume_lag > 0 ? "(within " + std::to_string(volume_lag) +
-                                      " record, rel. 1e-9)" :
-                                    "(rel. 1e-9)"),
-                std::max(
-                  largest_volume_difference(serial, parallel, volume_lag),
-                  largest_volume_difference(parallel, serial, volume_lag)),
-                1e-9);
-            else if (compare_volumes)
-              log.check(name + ": nothing erodes on 1 rank, nor on 2",
-                        parallel.steps.empty() ||
-                          parallel.steps.back().eroded_volume == 0);
+            if (compare_volumes)
+              {
+                if (!serial.steps.empty() &&
+                    serial.steps.back().eroded_volume > 0)
+                  log.check_below(
+                    name + ": same eroded volume at every step " +
+                      (volume_lag > 0 ?
+                         "(within " + std::to_string(volume_lag) +
+                           " record, rel. 1e-9)" :
+                         "(rel. 1e-9)"),
+                    std::max(
+                      largest_volume_difference(serial, parallel, volume_lag),
+                      largest_volume_difference(parallel, serial, volume_lag)),
+                    1e-9);
+                else
+                  log.check(name + ": nothing erodes on 1 rank, nor on 2",
+                            parallel.steps.empty() ||
+                              parallel.steps.back().eroded_volume == 0);
+              }
           }
       }
     MPI_Barrier(MPI_COMM_WORLD);
