@@ -28,6 +28,25 @@ namespace rockcut
           .box;
       }
 
+      /**
+       * The crushed particles of @p dynamics as the output writes them,
+       * with their velocity relative to the cutter.
+       */
+      template <int dim>
+      std::vector<postprocess::ParticleRecord<dim>>
+      particle_records(const ExplicitDynamics<dim> &dynamics)
+      {
+        std::vector<postprocess::ParticleRecord<dim>> records;
+        for (const auto &p : dynamics.crushed_particles()->state())
+          records.push_back({p.x,
+                             p.radius,
+                             p.v,
+                             p.v - dynamics.cutter_velocity(),
+                             p.force,
+                             p.id});
+        return records;
+      }
+
       /** The explicit engine registered for 'Solver/Time integration'. */
       const bool registered = solver::register_cutting_engine(
         solver::TimeIntegration::explicit_dynamics,
@@ -170,6 +189,11 @@ namespace rockcut
         visualization =
           std::make_unique<postprocess::Visualization<dim>>(parameters.output,
                                                             directory);
+      particle_output.reset();
+      if (write_files && c.dynamics.crushed_particles() &&
+          parameters.output.format != postprocess::VisualizationFormat::none)
+        particle_output =
+          std::make_unique<postprocess::ParticleOutput<dim>>(directory);
       advance(c, result);
       result.window = postprocess::steady_window(
         result.steps,
@@ -341,6 +365,11 @@ namespace rockcut
                            contact_force,
                            record_number,
                            c.motion.load_parameter(c.dynamics.time()));
+      if (particle_output)
+        particle_output->write(particle_records(c.dynamics),
+                               record_number,
+                               c.motion.load_parameter(c.dynamics.time()),
+                               comm);
     }
 
     solver::RunResult

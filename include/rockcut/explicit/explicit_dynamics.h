@@ -245,6 +245,20 @@ namespace rockcut
         return report;
       }
 
+      /** The crushed particles (null unless enabled). */
+      const CrushedParticles<dim> *
+      crushed_particles() const
+      {
+        return particles.get();
+      }
+
+      /** The obstacle's velocity over the last step, m/s. */
+      const Tensor<1, dim> &
+      cutter_velocity() const
+      {
+        return obstacle_velocity;
+      }
+
       /** The penalty contact (null without an obstacle). */
       const PenaltyContact<dim> *
       contact() const

@@ -10,6 +10,7 @@
 #include <rockcut/explicit/explicit_dynamics.h>
 #include <rockcut/material/rock_law.h>
 #include <rockcut/parameters/run_parameters.h>
+#include <rockcut/postprocess/particle_output.h>
 #include <rockcut/postprocess/results.h>
 #include <rockcut/postprocess/visualization.h>
 #include <rockcut/solver/erosion.h>
@@ -135,6 +136,8 @@ namespace rockcut
       std::unique_ptr<postprocess::ForcesFile>         forces_file;
       std::unique_ptr<EnergyFile>                      energy_file;
       std::unique_ptr<postprocess::Visualization<dim>> visualization;
+      /** The crushed particles' files (with the visualization's). */
+      std::unique_ptr<postprocess::ParticleOutput<dim>> particle_output;
     };
 
     /** Run @p parameters with explicit dynamics in their dimension. */
