@@ -9,10 +9,10 @@
 //    then 0) and the fields radius, velocity, relative_velocity, force and
 //    id;
 //  - particles.pvd lists both records with their load parameters;
-//  - an explicit run with crushed particles (prm/smoke_2d.prm, one record
-//    in five written) writes as many particle records as solution records,
-//    the last with as many points as the screen's last record has
-//    particles.
+//  - an explicit cut with crushed particles (prm/paper_fem_2d.prm shrunk,
+//    one record in five written) writes as many particle records as
+//    solution records, the last with as many points (some) as the screen's
+//    last record has particles.
 #include <rockcut/config.h>
 #include <rockcut/postprocess/particle_output.h>
 
@@ -30,6 +30,7 @@ namespace
 {
   using Record = postprocess::ParticleRecord<2>;
 
+  /** Three particles with distinct values in every field. */
   std::vector<Record>
   three_particles()
   {
@@ -90,6 +91,7 @@ namespace
     return true;
   }
 
+  /** The values of @p particles in the patches' ASCII VTK. */
   void
   check_fields(rockcut_tests::Log &log, const std::vector<Record> &particles)
   {
@@ -147,14 +149,20 @@ namespace
     return last;
   }
 
+  /**
+   * The main job shrunk to groove level 1 and a 1.5 mm cut (a few hundred
+   * records, crushed particles made by its erosion), one record in five
+   * written: as many particle records as solution records, and the last
+   * with the screen's particles, some.
+   */
   void
   check_run(rockcut_tests::Log &log)
   {
     std::ofstream("run.prm")
-      << "include " SOURCE_DIR "/../prm/smoke_2d.prm\n"
-      << "subsection Solver\n subsection Explicit\n"
-      << "  set Crushed particles = true\n end\nend\n"
-      << "subsection Discretization\n set Polynomial degree = 1\nend\n"
+      << "include " SOURCE_DIR "/../prm/paper_fem_2d.prm\n"
+      << "subsection Mesh refinement\n set Groove refinement levels = 1\n"
+      << "end\nsubsection Cutter\n set Cut length = 1.5 mm\nend\n"
+      << "subsection Loading\n set Cut steps = 120\nend\n"
       << "subsection Output\n set Output directory = run\n"
       << " set Visualization interval = 5\nend\n";
     const std::string command =
@@ -170,10 +178,11 @@ namespace
       last_number(particles, "file=\"particles_([0-9]+)\\.vtu\"");
     const std::string last = rockcut_tests::read_file(
       "run/particles_" + Utilities::int_to_string(record, 5) + ".vtu");
-    log.check("the last record's points are the screen's particles",
-              record >= 0 && last_number(last, "NumberOfPoints=\"([0-9]+)\"") ==
-                               last_number(rockcut_tests::read_file("run.log"),
-                                           "particles +([0-9]+)"));
+    const int points = last_number(last, "NumberOfPoints=\"([0-9]+)\"");
+    log.check("the last record's points are the screen's particles, some",
+              record >= 0 && points > 0 &&
+                points == last_number(rockcut_tests::read_file("run.log"),
+                                      "particles +([0-9]+)"));
   }
 } // namespace
 

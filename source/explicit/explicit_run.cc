@@ -149,6 +149,35 @@ namespace rockcut
 
     template <int dim>
     void
+    ExplicitSimulator<dim>::open_files(const ExplicitCycle<dim> &c,
+                                       const unsigned int        cycle)
+    {
+      const std::string suffix = parameters.refinement.n_cycles > 1 ?
+                                   "-cycle" + std::to_string(cycle) :
+                                   "";
+      const bool        root   = Utilities::MPI::this_mpi_process(comm) == 0;
+      if (write_files && root)
+        {
+          forces_file = std::make_unique<postprocess::ForcesFile>(
+            directory + "forces" + suffix + ".csv");
+          energy_file = std::make_unique<EnergyFile>(directory + "energy" +
+                                                     suffix + ".csv");
+        }
+      if (write_files)
+        visualization =
+          std::make_unique<postprocess::Visualization<dim>>(parameters.output,
+                                                            directory);
+      // The particles' files follow the solution files (one set per
+      // directory, in either format).
+      particle_output.reset();
+      if (write_files && c.dynamics.crushed_particles() &&
+          parameters.output.format != postprocess::VisualizationFormat::none)
+        particle_output =
+          std::make_unique<postprocess::ParticleOutput<dim>>(directory);
+    }
+
+    template <int dim>
+    void
     ExplicitSimulator<dim>::run_cycle(const unsigned int cycle,
                                       solver::RunResult &result)
     {
@@ -174,26 +203,7 @@ namespace rockcut
                                       c.dynamics.contact()->n_candidates(),
                                       comm);
       print_explicit_header(pcout, parameters, c.dynamics, c.motion);
-      const std::string suffix = parameters.refinement.n_cycles > 1 ?
-                                   "-cycle" + std::to_string(cycle) :
-                                   "";
-      const bool        root   = Utilities::MPI::this_mpi_process(comm) == 0;
-      if (write_files && root)
-        {
-          forces_file = std::make_unique<postprocess::ForcesFile>(
-            directory + "forces" + suffix + ".csv");
-          energy_file = std::make_unique<EnergyFile>(directory + "energy" +
-                                                     suffix + ".csv");
-        }
-      if (write_files)
-        visualization =
-          std::make_unique<postprocess::Visualization<dim>>(parameters.output,
-                                                            directory);
-      particle_output.reset();
-      if (write_files && c.dynamics.crushed_particles() &&
-          parameters.output.format != postprocess::VisualizationFormat::none)
-        particle_output =
-          std::make_unique<postprocess::ParticleOutput<dim>>(directory);
+      open_files(c, cycle);
       advance(c, result);
       result.window = postprocess::steady_window(
         result.steps,

@@ -3,6 +3,7 @@
 #include <rockcut/postprocess/particle_output.h>
 
 #include <fstream>
+#include <iostream>
 
 namespace rockcut
 {
@@ -101,6 +102,14 @@ namespace rockcut
       const std::string name =
         "particles_" + Utilities::int_to_string(record, 5) + ".vtu";
       std::ofstream out(directory + name);
+      // Only rank 0 writes: an exception here would leave the other ranks
+      // waiting in their next collective call.
+      if (!out)
+        {
+          std::cerr << "rockcut: cannot write " << directory << name
+                    << "; the particles of this record are not written\n";
+          return;
+        }
       ParticlePatches<dim>(particles).write_vtu(out);
       pvd_records.emplace_back(time, name);
       std::ofstream pvd(directory + "particles.pvd");

@@ -116,6 +116,13 @@ namespace rockcut
       void
       run_cycle(const unsigned int cycle, solver::RunResult &result);
 
+      /**
+       * Open the forces, energy, visualization and particle files of
+       * cycle @p cycle of @p c (those the run writes).
+       */
+      void
+      open_files(const ExplicitCycle<dim> &c, const unsigned int cycle);
+
       /** Advance to the end of the motion, recording on the way. */
       void
       advance(ExplicitCycle<dim> &c, solver::RunResult &result);

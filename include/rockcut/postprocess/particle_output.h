@@ -53,12 +53,15 @@ namespace rockcut
         const std::vector<ParticleRecord<dim>> &particles);
 
     private:
+      /** The particles' patches. */
       const std::vector<DataOutBase::Patch<0, dim>> &
       get_patches() const override;
 
+      /** radius, velocity (dim), relative_velocity (dim), force (dim), id. */
       std::vector<std::string>
       get_dataset_names() const override;
 
+      /** The three vectors' components. */
       std::vector<
         std::tuple<unsigned int,
                    unsigned int,
@@ -66,13 +69,16 @@ namespace rockcut
                    DataComponentInterpretation::DataComponentInterpretation>>
       get_nonscalar_data_ranges() const override;
 
+      /** One vertex patch per particle. */
       std::vector<DataOutBase::Patch<0, dim>> patches;
     };
 
     /**
      * Writes particles_NNNNN.vtu (NNNNN the record) and keeps
-     * particles.pvd up to date, beside the mesh's solution files. The
-     * particles are the same on every rank: rank 0 writes them.
+     * particles.pvd up to date, beside the mesh's solution files (VTU
+     * whatever their format). The particles are the same on every rank:
+     * rank 0 writes them, and a file it cannot open is reported on
+     * std::cerr and skipped rather than thrown on one rank.
      */
     template <int dim>
     class ParticleOutput
@@ -89,7 +95,9 @@ namespace rockcut
             const MPI_Comm                          comm);
 
     private:
-      std::string                                 directory;
+      /** Where the files go, ending in '/'. */
+      std::string directory;
+      /** The records written so far: load parameter and file name. */
       std::vector<std::pair<double, std::string>> pvd_records;
     };
   } // namespace postprocess
