@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""Look at one record of a 2D explicit cut without ParaView.
+
+usage:
+  contrib/plot_cut.py OUTPUT_DIR RECORD [RECORD ...] [--png FILE]
+                      [--depth-of-cut 1.27e-3] [--back-rake 20]
+                      [--chamfer 0.4064e-3] [--chamfer-angle 45]
+
+OUTPUT_DIR is a run's output directory with VTU visualization
+(solution_NNNNN.*.vtu, particles_NNNNN.vtu, forces.csv); RECORD is a row of
+forces.csv that wrote a solution file (every 'Output/Visualization interval'
+rows). For each record it prints the crushed pile's measures:
+
+  Fc       the cutting force, mean of the forces.csv rows within 0.15 mm
+           of the record's cutter position, N;
+  discs    the crushed particles alive;
+  front    the largest disc centre x ahead of the cutter's lowest point, mm;
+  lid      the share of 0.1 mm columns from 0.5 mm ahead of the lowest point
+           to the pile's front that hold a surviving rock point above
+           y = -0.5 mm: the rock that covers the pile;
+  floor    the highest surviving rock point within 0.1 mm of the lowest
+           point's x, mm (y = 0 is the original surface).
+
+With --png (one record only) it draws the surviving cells in their current
+shape coloured by the equivalent plastic strain, the discs and the cutter's
+profile. The cutter geometry options are the prm's Cutter entries in SI
+units and degrees (defaults: prm/paper_fem_2d.prm). Needs python3-numpy and
+python3-matplotlib only for --png.
+"""
+import argparse
+import base64
+import csv
+import glob
+import math
+import re
+import struct
+import zlib
+
+
+def vtu_arrays(path):
+    """The binary, zlib-compressed DataArrays of a VTU file deal.II wrote."""
+    text = open(path).read()
+    arrays = {}
+    pattern = (r'<DataArray type="(\w+)"(?: Name="(\w+)")?'
+               r'(?: NumberOfComponents="(\d+)")? format="binary">\s*(\S+)\s*'
+               r'</DataArray>')
+    for m in re.finditer(pattern, text):
+        kind, name, components, data = m.groups()
+        header = base64.b64decode(data[:24])
+        raw = zlib.decompress(base64.b64decode(data[24:]))
+        code = {'Float32': 'f', 'Float64': 'd', 'Int32': 'i', 'UInt8': 'B'}[kind]
+        values = struct.unpack('<%d%s' % (len(raw) // struct.calcsize(code),
+                                          code), raw)
+        n = int(components) if components else 1
+        arrays[name or 'Points'] = [values[i:i + n]
+                                    for i in range(0, len(values), n)]
+        del header
+    return arrays
+
+
+def surviving_cells(directory, record):
+    """Current vertex positions (m) and mean plastic strain of live cells."""
+    cells = []
+    for path in sorted(glob.glob(f'{directory}/solution_{record:05d}.*.vtu')):
+        a = vtu_arrays(path)
+        points, u = a['Points'], a['displacement']
+        eroded = a['eroded']
+        strain = a['equivalent_plastic_strain']
+        for c in range(len(points) // 4):
+            if eroded[4 * c][0] > 0.5:
+                continue
+            corners = [4 * c, 4 * c + 1, 4 * c + 3, 4 * c + 2]
+            xy = [(points[i][0] + u[i][0], points[i][1] + u[i][1])
+                  for i in corners]
+            cells.append((xy, sum(strain[i][0] for i in corners) / 4))
+    return cells
+
+
+def discs(directory, record):
+    """Centres (m) and radii (m) of the crushed particles of a record."""
+    try:
+        a = vtu_arrays(f'{directory}/particles_{record:05d}.vtu')
+    except FileNotFoundError:
+        return []
+    return [(p[0], p[1], r[0]) for p, r in zip(a['Points'], a['radius'])]
+
+
+def pile_measures(rows, cells, particles, record):
+    """The measures the module doc describes, for one record."""
+    x_c = float(rows[record - 1]['cutter_x_m'])
+    near = [float(r['Fc_N']) for r in rows
+            if r['Fc_N'] != '' and abs(float(r['cutter_x_m']) - x_c) < 0.15e-3]
+    front = max((p[0] for p in particles), default=x_c)
+    start = x_c + 0.5e-3
+    n_columns = max(0, int((front - start) / 1e-4))
+    covered, floor = set(), -math.inf
+    for xy, _ in cells:
+        for x, y in xy:
+            if abs(x - x_c) < 0.1e-3:
+                floor = max(floor, y)
+            if y > -0.5e-3 and start <= x < front:
+                covered.add(int((x - start) / 1e-4))
+    lid = (len([k for k in covered if k < n_columns]) / n_columns
+           if n_columns else float('nan'))
+    return x_c, sum(near) / len(near), len(particles), front - x_c, lid, floor
+
+
+def cutter_profile(x_c, depth, rake, chamfer, chamfer_angle, top=1e-3):
+    """The 2D cutter's profile near its edge: flank, chamfer, face (m)."""
+    c_axial = chamfer
+    c_radial = chamfer / math.tan(chamfer_angle) if chamfer > 0 else 0
+    low = (x_c, -depth)
+    edge = (x_c + c_axial * math.cos(rake) + c_radial * math.sin(rake),
+            -depth - c_axial * math.sin(rake) + c_radial * math.cos(rake))
+    face_top = (edge[0] + (top - edge[1]) * math.tan(rake), top)
+    back = (x_c - 4e-3 * math.cos(rake), -depth + 4e-3 * math.sin(rake))
+    return [back, low, edge, face_top, (back[0], top)]
+
+
+def draw(path, cells, particles, outline, x_c, depth, title):
+    """Write the picture of one record to @p path."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle, Polygon
+    mm = 1e3
+    fig, ax = plt.subplots(figsize=(9, 4))
+    rock = PatchCollection(
+        [Polygon([(x * mm, y * mm) for x, y in xy]) for xy, _ in cells],
+        cmap='viridis', edgecolor='k', linewidth=0.2)
+    rock.set_array([s for _, s in cells])
+    rock.set_clim(0, 0.6)
+    ax.add_collection(rock)
+    fig.colorbar(rock, ax=ax, label='equivalent plastic strain', shrink=0.8)
+    ax.add_collection(PatchCollection(
+        [Circle((x * mm, y * mm), r * mm) for x, y, r in particles],
+        facecolor='orange', edgecolor='r', linewidth=0.3, alpha=0.8))
+    ax.add_patch(Polygon([(x * mm, y * mm) for x, y in outline],
+                         facecolor='0.7', edgecolor='k', zorder=5))
+    ax.axhline(-depth * mm, color='r', ls=':', lw=0.8)
+    ax.set_xlim(x_c * mm - 2, x_c * mm + 4.5)
+    ax.set_ylim(-depth * mm - 1.3, 1)
+    ax.set_aspect('equal')
+    ax.set_xlabel('x (mm)')
+    ax.set_ylabel('y (mm)')
+    ax.set_title(title)
+    fig.savefig(path, dpi=75, bbox_inches='tight')
+
+
+def main():
+    """Print the measures of each record; draw one with --png."""
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('directory')
+    parser.add_argument('records', type=int, nargs='+')
+    parser.add_argument('--png')
+    parser.add_argument('--depth-of-cut', type=float, default=1.27e-3)
+    parser.add_argument('--back-rake', type=float, default=20)
+    parser.add_argument('--chamfer', type=float, default=0.4064e-3)
+    parser.add_argument('--chamfer-angle', type=float, default=45)
+    args = parser.parse_args()
+    if args.png and len(args.records) != 1:
+        parser.error('--png draws one record')
+    rows = list(csv.DictReader(open(f'{args.directory}/forces.csv')))
+    print('record   x_mm   Fc_N  discs  front_mm   lid  floor_mm')
+    for record in args.records:
+        cells = surviving_cells(args.directory, record)
+        if not cells:
+            parser.error(f'no solution_{record:05d}.*.vtu in {args.directory}')
+        particles = discs(args.directory, record)
+        x_c, fc, n, front, lid, floor = pile_measures(rows, cells, particles,
+                                                      record)
+        print(f'{record:6d} {x_c * 1e3:6.2f} {fc:6.0f} {n:6d} {front * 1e3:9.2f}'
+              f' {lid:5.2f} {floor * 1e3:9.2f}')
+        if args.png:
+            outline = cutter_profile(x_c, args.depth_of_cut,
+                                     math.radians(args.back_rake),
+                                     args.chamfer,
+                                     math.radians(args.chamfer_angle))
+            draw(args.png, cells, particles, outline, x_c, args.depth_of_cut,
+                 f'record {record}, cutter at x = {x_c * 1e3:.2f} mm')
+
+
+if __name__ == '__main__':
+    main()
