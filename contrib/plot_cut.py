@@ -19,7 +19,11 @@ rows). For each record it prints the crushed pile's measures:
            to the pile's front that hold a surviving rock point above
            y = -0.5 mm: the rock that covers the pile;
   floor    the highest surviving rock point within 0.1 mm of the lowest
-           point's x, mm (y = 0 is the original surface).
+           point's x, mm (y = 0 is the original surface);
+  front_sxx  the mean sigma_xx of the surviving cells whose centres lie
+           from 0.1 mm behind to 0.25 mm beyond the farthest disc's edge,
+           between the depth of cut and 0.2 mm below the surface, MPa: the
+           stress the pile's front puts on the rock.
 
 With --png (one record only) it draws the surviving cells in their current
 shape coloured by the equivalent plastic strain, the discs and the cutter's
@@ -46,20 +50,28 @@ def vtu_arrays(path):
                r'</DataArray>')
     for m in re.finditer(pattern, text):
         kind, name, components, data = m.groups()
-        header = base64.b64decode(data[:24])
-        raw = zlib.decompress(base64.b64decode(data[24:]))
+        # vtkZLibDataCompressor: a base64 header of uint32 [blocks, block
+        # size, last block size, compressed sizes...], then the blocks.
+        n_blocks = struct.unpack('<I', base64.b64decode(data[:8])[:4])[0]
+        header_chars = 4 * -(-4 * (3 + n_blocks) // 3)
+        sizes = struct.unpack('<%dI' % (3 + n_blocks),
+                              base64.b64decode(data[:header_chars]))[3:]
+        blocks = base64.b64decode(data[header_chars:])
+        raw, start = b'', 0
+        for size in sizes:
+            raw += zlib.decompress(blocks[start:start + size])
+            start += size
         code = {'Float32': 'f', 'Float64': 'd', 'Int32': 'i', 'UInt8': 'B'}[kind]
         values = struct.unpack('<%d%s' % (len(raw) // struct.calcsize(code),
                                           code), raw)
         n = int(components) if components else 1
         arrays[name or 'Points'] = [values[i:i + n]
                                     for i in range(0, len(values), n)]
-        del header
     return arrays
 
 
 def surviving_cells(directory, record):
-    """Current vertex positions (m) and mean plastic strain of live cells."""
+    """Live cells: vertex positions (m), mean plastic strain, sigma_xx (Pa)."""
     cells = []
     for path in sorted(glob.glob(f'{directory}/solution_{record:05d}.*.vtu')):
         a = vtu_arrays(path)
@@ -72,7 +84,8 @@ def surviving_cells(directory, record):
             corners = [4 * c, 4 * c + 1, 4 * c + 3, 4 * c + 2]
             xy = [(points[i][0] + u[i][0], points[i][1] + u[i][1])
                   for i in corners]
-            cells.append((xy, sum(strain[i][0] for i in corners) / 4))
+            sxx = sum(a['stress_xx'][i][0] for i in corners) / 4
+            cells.append((xy, sum(strain[i][0] for i in corners) / 4, sxx))
     return cells
 
 
@@ -85,8 +98,20 @@ def discs(directory, record):
     return [(p[0], p[1], r[0]) for p, r in zip(a['Points'], a['radius'])]
 
 
+def front_stress(cells, particles, depth):
+    """The mean sigma_xx (Pa) at the pile's front, as the module doc says."""
+    edge = max((p[0] + p[2] for p in particles), default=-math.inf)
+    stresses = []
+    for xy, _, sxx in cells:
+        x = sum(p[0] for p in xy) / 4
+        y = sum(p[1] for p in xy) / 4
+        if edge - 0.1e-3 < x < edge + 0.25e-3 and -depth < y < -0.2e-3:
+            stresses.append(sxx)
+    return sum(stresses) / len(stresses) if stresses else float('nan')
+
+
 def pile_measures(rows, cells, particles, record):
-    """The measures the module doc describes, for one record."""
+    """The measures the module doc describes, but the front stress."""
     x_c = float(rows[record - 1]['cutter_x_m'])
     near = [float(r['Fc_N']) for r in rows
             if r['Fc_N'] != '' and abs(float(r['cutter_x_m']) - x_c) < 0.15e-3]
@@ -94,7 +119,7 @@ def pile_measures(rows, cells, particles, record):
     start = x_c + 0.5e-3
     n_columns = max(0, int((front - start) / 1e-4))
     covered, floor = set(), -math.inf
-    for xy, _ in cells:
+    for xy, _, _ in cells:
         for x, y in xy:
             if abs(x - x_c) < 0.1e-3:
                 floor = max(floor, y)
@@ -127,9 +152,9 @@ def draw(path, cells, particles, outline, x_c, depth, title):
     mm = 1e3
     fig, ax = plt.subplots(figsize=(9, 4))
     rock = PatchCollection(
-        [Polygon([(x * mm, y * mm) for x, y in xy]) for xy, _ in cells],
+        [Polygon([(x * mm, y * mm) for x, y in xy]) for xy, _, _ in cells],
         cmap='viridis', edgecolor='k', linewidth=0.2)
-    rock.set_array([s for _, s in cells])
+    rock.set_array([s for _, s, _ in cells])
     rock.set_clim(0, 0.6)
     ax.add_collection(rock)
     fig.colorbar(rock, ax=ax, label='equivalent plastic strain', shrink=0.8)
@@ -162,7 +187,7 @@ def main():
     if args.png and len(args.records) != 1:
         parser.error('--png draws one record')
     rows = list(csv.DictReader(open(f'{args.directory}/forces.csv')))
-    print('record   x_mm   Fc_N  discs  front_mm   lid  floor_mm')
+    print('record   x_mm   Fc_N  discs  front_mm   lid  floor_mm  front_sxx')
     for record in args.records:
         cells = surviving_cells(args.directory, record)
         if not cells:
@@ -170,8 +195,9 @@ def main():
         particles = discs(args.directory, record)
         x_c, fc, n, front, lid, floor = pile_measures(rows, cells, particles,
                                                       record)
+        sxx = front_stress(cells, particles, args.depth_of_cut)
         print(f'{record:6d} {x_c * 1e3:6.2f} {fc:6.0f} {n:6d} {front * 1e3:9.2f}'
-              f' {lid:5.2f} {floor * 1e3:9.2f}')
+              f' {lid:5.2f} {floor * 1e3:9.2f} {sxx / 1e6:10.0f}')
         if args.png:
             outline = cutter_profile(x_c, args.depth_of_cut,
                                      math.radians(args.back_rake),
