@@ -3,13 +3,15 @@
 
 usage:
   contrib/plot_cut.py OUTPUT_DIR RECORD [RECORD ...] [--png FILE]
-                      [--depth-of-cut 1.27e-3] [--back-rake 20]
-                      [--chamfer 0.4064e-3] [--chamfer-angle 45]
+                      [--back-rake 20] [--chamfer 0.4064e-3]
+                      [--chamfer-angle 45]
 
-OUTPUT_DIR is a run's output directory with VTU visualization
-(solution_NNNNN.*.vtu, particles_NNNNN.vtu, forces.csv); RECORD is a row of
-forces.csv that wrote a solution file (every 'Output/Visualization interval'
-rows). For each record it prints the crushed pile's measures:
+OUTPUT_DIR is the output directory of a 2D run with polynomial degree 1 and
+VTU visualization (solution_NNNNN.*.vtu, particles_NNNNN.vtu, forces.csv);
+RECORD is the step of a forces.csv row that wrote a solution file (every
+'Output/Visualization interval' rows). The cutter's lowest point is at the
+row's cutter_x_m and depth_m. For each record it prints the crushed pile's
+measures (nan where there is nothing to measure):
 
   Fc       the cutting force, mean of the forces.csv rows within 0.15 mm
            of the record's cutter position, N;
@@ -17,19 +19,20 @@ rows). For each record it prints the crushed pile's measures:
   front    the largest disc centre x ahead of the cutter's lowest point, mm;
   lid      the share of 0.1 mm columns from 0.5 mm ahead of the lowest point
            to the pile's front that hold a surviving rock point above
-           y = -0.5 mm: the rock that covers the pile;
+           y = -0.5 mm: the rock that covers the pile (intact, or a chip
+           lifted above it that is still attached);
   floor    the highest surviving rock point within 0.1 mm of the lowest
            point's x, mm (y = 0 is the original surface);
   front_sxx  the mean sigma_xx of the surviving cells whose centres lie
            from 0.1 mm behind to 0.25 mm beyond the farthest disc's edge,
-           between the depth of cut and 0.2 mm below the surface, MPa: the
-           stress the pile's front puts on the rock.
+           between the depth of cut and 0.2 mm below the surface, MPa.
 
 With --png (one record only) it draws the surviving cells in their current
 shape coloured by the equivalent plastic strain, the discs and the cutter's
-profile. The cutter geometry options are the prm's Cutter entries in SI
-units and degrees (defaults: prm/paper_fem_2d.prm). Needs python3-numpy and
-python3-matplotlib only for --png.
+profile (sharp corners; the lowest point taken at the chamfer's heel, as
+for every chamfer angle below 90 deg - back-rake). The cutter options are
+the prm's Cutter entries in SI units and degrees (defaults:
+prm/paper_fem_2d.prm). Needs python3-matplotlib only for --png.
 """
 import argparse
 import base64
@@ -75,6 +78,10 @@ def surviving_cells(directory, record):
     cells = []
     for path in sorted(glob.glob(f'{directory}/solution_{record:05d}.*.vtu')):
         a = vtu_arrays(path)
+        piece = re.search(r'NumberOfPoints="(\d+)" NumberOfCells="(\d+)"',
+                          open(path).read(1000))
+        if piece and int(piece.group(1)) != 4 * int(piece.group(2)):
+            raise SystemExit(f'{path}: not 4 points per cell (degree 1, 2D)')
         points, u = a['Points'], a['displacement']
         eroded = a['eroded']
         strain = a['equivalent_plastic_strain']
@@ -95,6 +102,8 @@ def discs(directory, record):
         a = vtu_arrays(f'{directory}/particles_{record:05d}.vtu')
     except FileNotFoundError:
         return []
+    if 'Points' not in a:  # a record without discs has empty arrays
+        return []
     return [(p[0], p[1], r[0]) for p, r in zip(a['Points'], a['radius'])]
 
 
@@ -110,23 +119,24 @@ def front_stress(cells, particles, depth):
     return sum(stresses) / len(stresses) if stresses else float('nan')
 
 
-def pile_measures(rows, cells, particles, record):
+def pile_measures(row, rows, cells, particles):
     """The measures the module doc describes, but the front stress."""
-    x_c = float(rows[record - 1]['cutter_x_m'])
+    x_c = float(row['cutter_x_m'])
     near = [float(r['Fc_N']) for r in rows
             if r['Fc_N'] != '' and abs(float(r['cutter_x_m']) - x_c) < 0.15e-3]
-    front = max((p[0] for p in particles), default=x_c)
+    front = max((p[0] for p in particles), default=float('nan'))
     start = x_c + 0.5e-3
-    n_columns = max(0, int((front - start) / 1e-4))
-    covered, floor = set(), -math.inf
+    n_columns = int((front - start) / 1e-4) if front > start else 0
+    covered, under = set(), []
     for xy, _, _ in cells:
         for x, y in xy:
             if abs(x - x_c) < 0.1e-3:
-                floor = max(floor, y)
+                under.append(y)
             if y > -0.5e-3 and start <= x < front:
                 covered.add(int((x - start) / 1e-4))
     lid = (len([k for k in covered if k < n_columns]) / n_columns
            if n_columns else float('nan'))
+    floor = max(under) if under else float('nan')
     return x_c, sum(near) / len(near), len(particles), front - x_c, lid, floor
 
 
@@ -179,7 +189,6 @@ def main():
     parser.add_argument('directory')
     parser.add_argument('records', type=int, nargs='+')
     parser.add_argument('--png')
-    parser.add_argument('--depth-of-cut', type=float, default=1.27e-3)
     parser.add_argument('--back-rake', type=float, default=20)
     parser.add_argument('--chamfer', type=float, default=0.4064e-3)
     parser.add_argument('--chamfer-angle', type=float, default=45)
@@ -187,23 +196,27 @@ def main():
     if args.png and len(args.records) != 1:
         parser.error('--png draws one record')
     rows = list(csv.DictReader(open(f'{args.directory}/forces.csv')))
+    by_step = {int(r['step']): r for r in rows}
     print('record   x_mm   Fc_N  discs  front_mm   lid  floor_mm  front_sxx')
     for record in args.records:
         cells = surviving_cells(args.directory, record)
         if not cells:
             parser.error(f'no solution_{record:05d}.*.vtu in {args.directory}')
+        if record not in by_step:
+            parser.error(f'no row of step {record} in forces.csv')
+        row, depth = by_step[record], float(by_step[record]['depth_m'])
         particles = discs(args.directory, record)
-        x_c, fc, n, front, lid, floor = pile_measures(rows, cells, particles,
-                                                      record)
-        sxx = front_stress(cells, particles, args.depth_of_cut)
+        x_c, fc, n, front, lid, floor = pile_measures(row, rows, cells,
+                                                      particles)
+        sxx = front_stress(cells, particles, depth)
         print(f'{record:6d} {x_c * 1e3:6.2f} {fc:6.0f} {n:6d} {front * 1e3:9.2f}'
               f' {lid:5.2f} {floor * 1e3:9.2f} {sxx / 1e6:10.0f}')
         if args.png:
-            outline = cutter_profile(x_c, args.depth_of_cut,
+            outline = cutter_profile(x_c, depth,
                                      math.radians(args.back_rake),
                                      args.chamfer,
                                      math.radians(args.chamfer_angle))
-            draw(args.png, cells, particles, outline, x_c, args.depth_of_cut,
+            draw(args.png, cells, particles, outline, x_c, depth,
                  f'record {record}, cutter at x = {x_c * 1e3:.2f} mm')
 
 
