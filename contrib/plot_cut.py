@@ -3,8 +3,8 @@
 
 usage:
   contrib/plot_cut.py OUTPUT_DIR RECORD [RECORD ...] [--png FILE]
-                      [--back-rake 20] [--chamfer 0.4064e-3]
-                      [--chamfer-angle 45]
+                      [--window XMIN XMAX] [--back-rake 20]
+                      [--chamfer 0.4064e-3] [--chamfer-angle 45]
 
 OUTPUT_DIR is the output directory of a 2D run with polynomial degree 1 and
 VTU visualization (solution_NNNNN.*.vtu, particles_NNNNN.vtu, forces.csv);
@@ -29,8 +29,10 @@ measures (nan where there is nothing to measure):
 
 With --png (one record only) it draws the surviving cells in their current
 shape coloured by the equivalent plastic strain, the discs and the cutter's
-profile (sharp corners; the lowest point taken at the chamfer's heel, as
-for every chamfer angle below 90 deg - back-rake). The cutter options are
+profile over x = XMIN to XMAX mm (default: from 2 mm behind to 4.5 mm
+ahead of the lowest point; sharp corners; the lowest point taken at the
+chamfer's heel, as for every chamfer angle below 90 deg - back-rake).
+The cutter options are
 the prm's Cutter entries in SI units and degrees (defaults:
 prm/paper_fem_2d.prm). Needs python3-matplotlib only for --png.
 """
@@ -152,7 +154,7 @@ def cutter_profile(x_c, depth, rake, chamfer, chamfer_angle, top=1e-3):
     return [back, low, edge, face_top, (back[0], top)]
 
 
-def draw(path, cells, particles, outline, x_c, depth, title):
+def draw(path, cells, particles, outline, x_range, depth, title):
     """Write the picture of one record to @p path."""
     import matplotlib
     matplotlib.use('Agg')
@@ -160,7 +162,7 @@ def draw(path, cells, particles, outline, x_c, depth, title):
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle, Polygon
     mm = 1e3
-    fig, ax = plt.subplots(figsize=(9, 4))
+    fig, ax = plt.subplots(figsize=(9 * (x_range[1] - x_range[0]) / 6.5, 4))
     rock = PatchCollection(
         [Polygon([(x * mm, y * mm) for x, y in xy]) for xy, _, _ in cells],
         cmap='viridis', edgecolor='k', linewidth=0.2)
@@ -174,7 +176,7 @@ def draw(path, cells, particles, outline, x_c, depth, title):
     ax.add_patch(Polygon([(x * mm, y * mm) for x, y in outline],
                          facecolor='0.7', edgecolor='k', zorder=5))
     ax.axhline(-depth * mm, color='r', ls=':', lw=0.8)
-    ax.set_xlim(x_c * mm - 2, x_c * mm + 4.5)
+    ax.set_xlim(*x_range)
     ax.set_ylim(-depth * mm - 1.3, 1)
     ax.set_aspect('equal')
     ax.set_xlabel('x (mm)')
@@ -189,6 +191,7 @@ def main():
     parser.add_argument('directory')
     parser.add_argument('records', type=int, nargs='+')
     parser.add_argument('--png')
+    parser.add_argument('--window', type=float, nargs=2)
     parser.add_argument('--back-rake', type=float, default=20)
     parser.add_argument('--chamfer', type=float, default=0.4064e-3)
     parser.add_argument('--chamfer-angle', type=float, default=45)
@@ -216,7 +219,8 @@ def main():
                                      math.radians(args.back_rake),
                                      args.chamfer,
                                      math.radians(args.chamfer_angle))
-            draw(args.png, cells, particles, outline, x_c, depth,
+            x_range = args.window or (x_c * 1e3 - 2, x_c * 1e3 + 4.5)
+            draw(args.png, cells, particles, outline, x_range, depth,
                  f'record {record}, cutter at x = {x_c * 1e3:.2f} mm')
 
 
