@@ -31,10 +31,9 @@ With --png (one record only) it draws the surviving cells in their current
 shape coloured by the equivalent plastic strain, the discs and the cutter's
 profile over x = XMIN to XMAX mm (default: from 2 mm behind to 4.5 mm
 ahead of the lowest point; sharp corners; the lowest point taken at the
-chamfer's heel, as for every chamfer angle below 90 deg - back-rake).
-The cutter options are
-the prm's Cutter entries in SI units and degrees (defaults:
-prm/paper_fem_2d.prm). Needs python3-matplotlib only for --png.
+chamfer's heel, as for every chamfer angle below 90 deg - back-rake). The
+cutter options are the prm's Cutter entries in SI units and degrees
+(defaults: prm/paper_fem_2d.prm). Needs python3-matplotlib only for --png.
 """
 import argparse
 import base64
@@ -80,12 +79,10 @@ def surviving_cells(directory, record):
     cells = []
     for path in sorted(glob.glob(f'{directory}/solution_{record:05d}.*.vtu')):
         a = vtu_arrays(path)
-        piece = re.search(r'NumberOfPoints="(\d+)" NumberOfCells="(\d+)"',
-                          open(path).read(1000))
-        if piece and int(piece.group(1)) != 4 * int(piece.group(2)):
-            raise SystemExit(f'{path}: not 4 points per cell (degree 1, 2D)')
         points, u = a['Points'], a['displacement']
-        eroded = a['eroded']
+        if len(points) != 4 * len(a['offsets']):
+            raise SystemExit(f'{path}: not 4 points per cell (degree 1, 2D)')
+        eroded, sxx = a['eroded'], a['stress_xx']
         strain = a['equivalent_plastic_strain']
         for c in range(len(points) // 4):
             if eroded[4 * c][0] > 0.5:
@@ -93,8 +90,8 @@ def surviving_cells(directory, record):
             corners = [4 * c, 4 * c + 1, 4 * c + 3, 4 * c + 2]
             xy = [(points[i][0] + u[i][0], points[i][1] + u[i][1])
                   for i in corners]
-            sxx = sum(a['stress_xx'][i][0] for i in corners) / 4
-            cells.append((xy, sum(strain[i][0] for i in corners) / 4, sxx))
+            cells.append((xy, sum(strain[i][0] for i in corners) / 4,
+                          sum(sxx[i][0] for i in corners) / 4))
     return cells
 
 
