@@ -189,6 +189,11 @@ main(int argc, char **argv)
              "psi, 0 psi, 1000 psi\nend",
              {"Parametric study/Confining pressures", "once"});
   check_case(log,
+             "pre-cut groove with the quasi-static engine",
+             "subsection Cutter\n set Pre-cut groove = true\nend\n"
+             "subsection Solver\n set Time integration = quasi-static\nend",
+             {"Cutter/Pre-cut groove", "explicit"});
+  check_case(log,
              "negative friction coefficient",
              "subsection Contact\n set Friction coefficient = -0.1\nend",
              {"Friction coefficient", "allowed"});

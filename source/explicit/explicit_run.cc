@@ -29,6 +29,33 @@ namespace rockcut
       }
 
       /**
+       * Remove the groove that the cutter's profile swept from the face
+       * x = 0 to its start at the depth (Cutter/Pre-cut groove) from
+       * @p erosion's model:
+       * a vertex is swept when the ray from it along the cut direction hits
+       * the cutter at its start and it lies above the cutter's lowest
+       * point. Returns the cells removed.
+       */
+      template <int dim>
+      unsigned int
+      remove_precut_groove(const RunParameters               &p,
+                           geometry::Obstacle<dim>           &obstacle,
+                           const geometry::ObstaclePath<dim> &path,
+                           solver::Erosion<dim>              &erosion,
+                           const double                       h_min)
+      {
+        if (!p.cutter.pre_cut_groove)
+          return 0;
+        // The cut starts at the depth (load parameter 1).
+        obstacle.set_translation(path.translation(1));
+        const double lowest = obstacle.translation()[1] + 1e-3 * h_min;
+        return erosion.remove_swept([&](const Point<dim> &x) {
+          return x[1] > lowest &&
+                 std::isfinite(obstacle.distance_along(x, path.direction()));
+        });
+      }
+
+      /**
        * The crushed particles of @p dynamics as the output writes them,
        * with their velocity relative to the cutter.
        */
@@ -71,10 +98,13 @@ namespace rockcut
                 p.material.damage.max_damage,
                 geometry::boundary_id::bottom,
                 groove_band(p, path, *obstacle))
+      , precut_cells(
+          remove_precut_groove(p, *obstacle, path, erosion, model.h_min))
       , motion(path,
                p.loading.cutter_speed,
                p.explicit_solver.ramp_time,
-               !p.boundary.geostatic_initial_stress)
+               !p.boundary.geostatic_initial_stress,
+               p.cutter.pre_cut_groove)
       , dynamics(model,
                  law,
                  p.material.density,
@@ -203,6 +233,9 @@ namespace rockcut
                                       c.dynamics.contact()->n_candidates(),
                                       comm);
       print_explicit_header(pcout, parameters, c.dynamics, c.motion);
+      if (parameters.cutter.pre_cut_groove)
+        pcout << "  pre-cut groove: " << c.precut_cells
+              << " cells removed before the first step" << std::endl;
       open_files(c, cycle);
       advance(c, result);
       result.window = postprocess::steady_window(

@@ -78,6 +78,9 @@ namespace rockcut
       for (unsigned int c = 0; c < n_cells; ++c)
         {
           const auto &cell = layout.cells()[c];
+          // A cell removed before the run (a pre-cut groove) never acts.
+          if (model.is_eroded(cell))
+            state[c] = CellState::removed;
           values.reinit(cell);
           element_length.push_back(std::pow(cell->measure(), 1.0 / dim));
           for (const auto &point : model.history(cell))

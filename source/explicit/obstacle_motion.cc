@@ -28,17 +28,19 @@ namespace rockcut
     ObstacleMotion<dim>::ObstacleMotion(const geometry::ObstaclePath<dim> &path,
                                         const double speed,
                                         const double ramp,
-                                        const bool   pressure_phase)
+                                        const bool   pressure_phase,
+                                        const bool   from_depth)
       : path(path)
       , speed(speed)
       , ramp(ramp)
       , pressure_phase(pressure_phase)
+      , initial_load(from_depth ? 1.0 : 0.0)
     {
       double t = pressure_phase ? ramp : 0.0;
       for (const auto &[length, from] : {std::make_pair(path.depth(), 0.0),
                                          std::make_pair(path.length(), 1.0)})
         {
-          if (length <= 0)
+          if (length <= 0 || from < initial_load)
             continue;
           Phase phase;
           phase.start  = t;
@@ -81,7 +83,7 @@ namespace rockcut
     double
     ObstacleMotion<dim>::load_parameter(const double t) const
     {
-      double load = 0;
+      double load = initial_load;
       for (const Phase &phase : phases)
         if (t >= phase.start)
           load = phase.from + covered(phase, t) * (phase.to - phase.from);

@@ -109,6 +109,20 @@ namespace rockcut
         "a more negative rake face; the rock meets the union of cutter and "
         "wedge. The DEM keeps such material ahead of the cutter, while "
         "element erosion removes it. 0: none. Unit: length.");
+      declare_entry(
+        prm,
+        "Pre-cut groove",
+        "false",
+        Patterns::Bool(),
+        "Start the cut at the end of a groove that the cutter has already cut "
+        "from the sample's face x = 0 to 'Initial position': the cells with "
+        "a vertex in the region the cutter's profile swept on its way there "
+        "are removed before the first step, leave no crushed rock and do not "
+        "count as cut. The rock below the depth of cut then has no free face "
+        "behind it, as in a cut that entered the rock long before (the face "
+        "x = 0 is one). The cutter starts at the depth, with no indentation, "
+        "and the groove band reaches back to x = 0. Cut direction 0 deg and "
+        "the explicit engine only. No unit.");
       declare_entry(prm,
                     "Lateral position",
                     "0 mm",
@@ -139,6 +153,7 @@ namespace rockcut
       cut_length         = length("Cut length");
       initial_position   = length("Initial position");
       lateral_position   = length("Lateral position");
+      pre_cut_groove     = prm.get_bool("Pre-cut groove");
       edge_radius        = length("Edge radius");
       build_up_thickness = length("Build-up thickness");
       prm.leave_subsection();

@@ -43,6 +43,8 @@ namespace rockcut
       const double margin = refinement.band_margin;
       band_low[0] -= margin;
       band_high[0] += margin;
+      if (refinement.band_from_front)
+        band_low[0] = std::min(band_low[0], 0.0);
       band_low[1]  = -(path.depth() + refinement.band_depth_margin);
       band_high[1] = 0;
       if (dim == 3)

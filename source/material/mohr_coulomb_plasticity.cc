@@ -185,7 +185,10 @@ namespace rockcut
           r.stress[i] = trial[i] - image[i];
         r.kappa = kappa_0 + (1 - sin_psi) * total;
         r.strength =
-          strength_model.at(r.kappa, -mean(r.stress), committed.softening);
+          strength_model.at(r.kappa,
+                            -mean(r.stress),
+                            committed.softening,
+                            committed.band_factor);
         return r;
       };
       const auto residual = [&](const double total) {
@@ -235,7 +238,10 @@ namespace rockcut
         PrincipalReturn r = result;
         r.stress          = {s, s, s};
         r.kappa           = kappa_0 + per_volume * (m_trial - s) / K;
-        r.strength        = strength_model.at(r.kappa, -s, committed.softening);
+        r.strength        = strength_model.at(r.kappa,
+                                              -s,
+                                              committed.softening,
+                                              committed.band_factor);
         const Principal gap{trial[0] - s, trial[1] - s, trial[2] - s};
         r.plastic_strain_increment = compliance_image(gap);
         return r;
@@ -297,7 +303,8 @@ namespace rockcut
       const Strength              strength =
         strength_model.at(committed.equivalent_plastic_strain,
                           -mean(trial),
-                          committed.softening);
+                          committed.softening,
+                          committed.band_factor);
       response.yield_stress   = strength.sigma_c;
       response.yield_function = yield_function(trial, strength);
       const double scale      = std::max(
@@ -347,7 +354,8 @@ namespace rockcut
       const Strength              strength =
         strength_model.at(viscous.state.equivalent_plastic_strain,
                           -(values[0] + values[1] + values[2]) / 3,
-                          viscous.state.softening);
+                          viscous.state.softening,
+                          viscous.state.band_factor);
       viscous.yield_stress = strength.sigma_c;
       viscous.yield_function =
         yield_function({values[0], values[1], values[2]}, strength);

@@ -65,6 +65,19 @@ namespace rockcut
                     "eps_psi: past the table's end the dilatancy decays to "
                     "a critical state as tan(psi) = tan(psi_0) exp(-(kappa "
                     "- kappa_end)/eps_psi). 0: no decay. Dimensionless.");
+      declare_entry(
+        prm,
+        "Softening band width",
+        "0 mm",
+        units::QuantityPattern(units::Quantity::length, 0, 1.0),
+        "L: the band width over which 'Softening strain' is given. A "
+        "compressive (shear) band localises in one row of cells, so in a "
+        "cutting run a cell of size h < L softens over De_0 L/h (a crack "
+        "band, Pietruszczak and Mroz 1981): a band of one cell dissipates "
+        "the same crushing energy per unit area on any finer mesh, as the "
+        "tensile crack band does. Larger cells, and the material-point and "
+        "triaxial drivers, keep De_0 (a steeper softening could snap "
+        "back). 0: De_0 in every cell. Unit: length.");
       prm.leave_subsection();
     }
 
@@ -97,6 +110,8 @@ namespace rockcut
       ductility_pressure = units::parse_quantity(prm.get("Ductility pressure"),
                                                  units::Quantity::pressure);
       dilatancy_decay_strain = prm.get_double("Dilatancy decay strain");
+      band_width = units::parse_quantity(prm.get("Softening band width"),
+                                         units::Quantity::length);
       prm.leave_subsection();
       require(!enabled || softening_strain > 0,
               "Material/Softening/Softening strain",
@@ -124,7 +139,8 @@ namespace rockcut
     Strength
     StrengthModel::at(const double kappa,
                       const double pressure,
-                      const double committed_softening) const
+                      const double committed_softening,
+                      const double band_factor) const
     {
       Strength strength;
       if (!parameters.enabled || kappa <= kappa_end)
@@ -149,7 +165,8 @@ namespace rockcut
         std::max(committed_softening,
                  std::min(1.0,
                           (kappa - kappa_end) /
-                            (parameters.softening_strain * ductility)));
+                            (parameters.softening_strain * ductility *
+                             band_factor)));
       strength.softening = s;
       strength.sigma_c   = sigma_end + (sigma_r - sigma_end) * s;
       strength.sin_phi   = sin_phi_peak + (sin_phi_r - sin_phi_peak) * s;

@@ -80,6 +80,9 @@ namespace rockcut
     refinement.parse(prm);
     cutter.parse(prm);
     obstacle.parse(prm);
+    refinement.band_from_front =
+      cutter.pre_cut_groove &&
+      obstacle.type == geometry::ObstacleType::pdc_cutter;
     material.parse(prm);
     erosion.parse(prm);
     hold_down.parse(prm);
@@ -230,6 +233,18 @@ namespace rockcut
       require(std::abs(std::sin(cutter.cut_direction)) < 1e-12,
               "Cutter/Cut direction",
               "in 2D the cut runs along x: use 0 deg (+x) or 180 deg (-x)");
+    if (cutter.pre_cut_groove)
+      {
+        require(std::abs(cutter.cut_direction) < 1e-12,
+                "Cutter/Pre-cut groove",
+                "the pre-cut groove runs from the face x = 0: set 'Cut "
+                "direction = 0 deg'");
+        require(solver.time_integration ==
+                  solver::TimeIntegration::explicit_dynamics,
+                "Cutter/Pre-cut groove",
+                "only the explicit engine starts in a pre-cut groove: set "
+                "'Solver/Time integration = explicit'");
+      }
     const double start = cutter.initial_position;
     const double end =
       start + cutter.cut_length * std::cos(cutter.cut_direction);

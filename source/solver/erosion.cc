@@ -34,8 +34,11 @@ namespace rockcut
       if (state.damage.damage >= max_damage * (1 - 1e-6) &&
           state.damage.effective_major_stress >= 0)
         return FailureMode::crack;
+      const double limit =
+        parameters.distortion_limit *
+        (parameters.distortion_as_slip ? state.band_factor : 1.0);
       if (parameters.distortion_limit > 0 &&
-          state.equivalent_plastic_strain >= parameters.distortion_limit)
+          state.equivalent_plastic_strain >= limit)
         return FailureMode::distortion;
       return FailureMode::none;
     }
@@ -278,6 +281,29 @@ namespace rockcut
       total_volume += report.failed_volume + report.fragment_volume;
       total_distortion_cells += report.distortion_cells;
       return report;
+    }
+
+    template <int dim>
+    unsigned int
+    Erosion<dim>::remove_swept(
+      const std::function<bool(const Point<dim> &)> &swept)
+    {
+      unsigned int removed = 0;
+      for (const auto &cell : model.triangulation->active_cell_iterators())
+        if (cell->is_locally_owned() && !model.is_eroded(cell))
+          for (const unsigned int v : cell->vertex_indices())
+            if (swept(cell->vertex(v)))
+              {
+                model.eroded[cell->active_cell_index()] = 3;
+                ++removed;
+                break;
+              }
+      exchange_flags();
+      unsigned int fragments = 0;
+      remove_fragments(fragments);
+      freeze_orphans();
+      model.update_vented_cells();
+      return Utilities::MPI::sum(removed + fragments, model.comm);
     }
 
     template class Erosion<2>;

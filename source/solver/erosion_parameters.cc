@@ -42,6 +42,17 @@ namespace rockcut
                     "counted apart in forces.csv and summary.json. 0: not "
                     "used. Dimensionless.");
       declare_entry(prm,
+                    "Distortion limit scaling",
+                    "strain",
+                    Patterns::Selection("strain|slip"),
+                    "'strain': the distortion limit is the plastic strain at "
+                    "every point; 'slip': it is the plastic strain of a band "
+                    "of 'Material/Softening/Softening band width' L, so a "
+                    "cell of size h reaches it at the limit times L/h, the "
+                    "same slip across a band of one cell on any mesh (as "
+                    "the crushing's crack band). Without a band width the "
+                    "two are the same. No unit.");
+      declare_entry(prm,
                     "Jacobian limit",
                     "0.2",
                     Patterns::Double(0, 1),
@@ -134,6 +145,7 @@ namespace rockcut
                              FailureCriterion::any_point :
                              FailureCriterion::all_points;
       distortion_limit   = prm.get_double("Distortion limit");
+      distortion_as_slip = prm.get("Distortion limit scaling") == "slip";
       jacobian_limit     = prm.get_double("Jacobian limit");
       time_step_limit    = prm.get_double("Time step limit");
       remove_fragments   = prm.get_bool("Remove fragments");

@@ -35,6 +35,19 @@ namespace rockcut
     {
       chip_hold_down = parameters.hold_down.enabled;
       mud_boundaries = parameters.boundary.pressure_boundaries(dim);
+      // The crack band of the crushing: a cell of size h < L softens over
+      // the softening strain times L/h; a larger cell keeps it (softening
+      // faster could make its return snap back).
+      const double band = parameters.material.softening.band_width;
+      if (band > 0)
+        for (const auto &cell : triangulation->active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (auto &point : point_history.get_data(cell))
+              {
+                const double h = std::pow(cell->measure(), 1.0 / dim);
+                point->committed.band_factor = std::max(1.0, band / h);
+                point->trial.band_factor     = std::max(1.0, band / h);
+              }
     }
 
     template <int dim>

@@ -44,8 +44,10 @@ namespace rockcut
       solver::FEModel<dim>                     model;
       material::RockLaw                        law;
       solver::Erosion<dim>                     erosion;
-      ObstacleMotion<dim>                      motion;
-      ExplicitDynamics<dim>                    dynamics;
+      /** The cells of the pre-cut groove removed before the first step. */
+      unsigned int          precut_cells;
+      ObstacleMotion<dim>   motion;
+      ExplicitDynamics<dim> dynamics;
     };
 
     /**

@@ -29,11 +29,16 @@ namespace rockcut
     class ObstacleMotion
     {
     public:
-      /** The motion along @p path at @p speed (m/s) with ramp @p ramp (s). */
+      /**
+       * The motion along @p path at @p speed (m/s) with ramp @p ramp (s);
+       * with @p from_depth the indentation is left out and the obstacle
+       * starts at the depth (load parameter 1), as in a pre-cut groove.
+       */
       ObstacleMotion(const geometry::ObstaclePath<dim> &path,
                      const double                       speed,
                      const double                       ramp,
-                     const bool                         pressure_phase);
+                     const bool                         pressure_phase,
+                     const bool                         from_depth = false);
 
       /** The load parameter (0-1 indentation, 1-2 cut) at time @p t. */
       double
@@ -88,7 +93,9 @@ namespace rockcut
       double                      speed;
       double                      ramp;
       bool                        pressure_phase;
-      std::vector<Phase>          phases;
+      /** The load parameter before the first phase (1: from the depth). */
+      double             initial_load;
+      std::vector<Phase> phases;
     };
 
     /** The smooth ramp r(x) = 3x^2 - 2x^3, 0 below 0 and 1 above 1. */

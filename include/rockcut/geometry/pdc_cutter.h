@@ -40,6 +40,11 @@ namespace rockcut
       double cut_length = 2e-3;
       /** x coordinate of the cutter's lowest point at the start. */
       double initial_position = 3e-3;
+      /**
+       * Whether the cut starts at the end of a groove the cutter has already
+       * cut from the sample's face x = 0 to the initial position.
+       */
+      bool pre_cut_groove = false;
       /** z coordinate of the cutter's axis plane (3D only). */
       double lateral_position = 0;
       /** Radius to which the cutter's edges are rounded (edge hone). */

@@ -122,6 +122,11 @@ namespace rockcut
       unsigned int floor_levels = 0;
       /** Half-thickness of the floor strip about the depth of cut, in m. */
       double floor_half_thickness = 0.1e-3;
+      /**
+       * Whether the groove band reaches back to the sample's face x = 0
+       * (a pre-cut groove; set from 'Cutter/Pre-cut groove', not an entry).
+       */
+      bool band_from_front = false;
       /** Number of global refinement cycles of a run (convergence studies). */
       unsigned int n_cycles = 1;
 

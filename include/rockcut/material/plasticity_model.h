@@ -34,6 +34,12 @@ namespace rockcut
        * table towards the residual, in [0, 1]; it never decreases.
        */
       double softening = 0;
+      /**
+       * The factor L/h of the softening strain at this point (a crack band
+       * of the crushing: Material/Softening/Softening band width over the
+       * cell's size; 1 where the softening strain holds as given).
+       */
+      double band_factor = 1;
       /** The tensile damage variables. */
       DamageState damage;
     };

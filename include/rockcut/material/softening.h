@@ -38,6 +38,12 @@ namespace rockcut
        * exp(-(kappa - kappa_end)/eps_psi); 0: no decay.
        */
       double dilatancy_decay_strain = 0;
+      /**
+       * L: the width of the band over which the softening strain is
+       * given, m (0: the softening strain holds at every point as given).
+       * A cell of size h < L then softens over De_0 L/h (crack band).
+       */
+      double band_width = 0;
 
       /** Declare the entries of subsection "Softening". */
       static void
@@ -88,12 +94,14 @@ namespace rockcut
 
       /**
        * The strength at equivalent plastic strain @p kappa and mean
-       * pressure @p pressure (Pa), with @p committed_softening the floor of s.
+       * pressure @p pressure (Pa), with @p committed_softening the floor of s
+       * and the softening strain times @p band_factor (the point's L/h).
        */
       Strength
       at(const double kappa,
          const double pressure,
-         const double committed_softening) const;
+         const double committed_softening,
+         const double band_factor = 1.0) const;
 
       /** sin of the dilation angle at equivalent plastic strain kappa. */
       double

@@ -95,6 +95,16 @@ namespace rockcut
               const typename Triangulation<dim>::active_cell_iterator &)>
               &shape = {});
 
+      /**
+       * Remove, before the first step, every cell with a vertex in the
+       * region @p swept (a groove cut before the run), and the fragments
+       * this leaves; returns the number of cells removed (all ranks). They
+       * are flagged 3, leave no crushed rock and are not counted in
+       * eroded_volume(): the run did not cut them.
+       */
+      unsigned int
+      remove_swept(const std::function<bool(const Point<dim> &)> &swept);
+
       /** The total eroded volume so far (all ranks), m^3 (m^2 in 2D). */
       double
       eroded_volume() const

@@ -47,6 +47,12 @@ namespace rockcut
        */
       double distortion_limit = 0;
       /**
+       * Whether the distortion limit is a slip across a band of the
+       * softening's band width L: a point whose softening strain has the
+       * factor L/h reaches it at the limit times L/h.
+       */
+      bool distortion_as_slip = false;
+      /**
        * The Jacobian limit: a cell whose smallest integration-point det F
        * falls below it is removed as too distorted (explicit runs; 0:
        * unused). Counted with the distortion limit; applied in every cell.

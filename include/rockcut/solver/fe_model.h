@@ -179,7 +179,8 @@ namespace rockcut
       double h_min = 0;
       /**
        * Eroded-cell flags by active cell index, valid on locally owned and
-       * ghost cells: 0 alive, 1 failed, 2 removed with a loose fragment.
+       * ghost cells: 0 alive, 1 failed, 2 removed with a loose fragment, 3
+       * removed before the run (a pre-cut groove).
        * An eroded cell stays in the mesh but carries no stiffness, load or
        * mass.
        */

@@ -1,0 +1,124 @@
+// The crack band of the crushing (Material/Softening/Softening band
+// width L): a cell of size h softens over the softening strain times L/h.
+// Checks, against closed forms:
+//  - the shipped law's strength past the table's end at a mean pressure p
+//    is sigma_end + (sigma_r - sigma_end) s with s = dk/(De_0 (1 + p/p_d) f)
+//    for the band factors f = 0.5, 1, 2 (1e-12), so that the plastic strain
+//    to the residual, times h = L/f, is the same slip on every mesh;
+//  - in the main job's mesh (prm/paper_fem_2d.prm) with L = 0.15 mm, every
+//    point's factor is max(1, L/h) with h its cell's size, and the factors
+//    are those of the refinement levels' sizes, 1.2 mm/2^k: 1 in the groove
+//    band (level 3) and in the larger cells, 2 in the floor strip (level 4);
+//  - without the entry every factor is 1 (the softening strain as given).
+#include <deal.II/base/mpi.h>
+
+#include <rockcut/geometry/obstacle_setup.h>
+#include <rockcut/geometry/refinement_zones.h>
+#include <rockcut/material/rock_material.h>
+#include <rockcut/parameters/run_parameters.h>
+#include <rockcut/solver/fe_model.h>
+
+#include <cmath>
+#include <set>
+
+#include "rockcut_tests.h"
+
+using namespace rockcut;
+using namespace dealii;
+
+namespace
+{
+  /** The main job's parameters with the entries @p extra appended. */
+  RunParameters
+  main_job(const std::string &extra)
+  {
+    return read_run_parameters_from_string(
+      "include " SOURCE_DIR "/../prm/paper_fem_2d.prm\n" + extra);
+  }
+
+  /** The strength against its closed form for band factor @p f. */
+  void
+  check_strength(rockcut_tests::Log &log, const double f)
+  {
+    const material::MaterialParameters m   = main_job("").material;
+    const material::StrengthModel strength = material::make_strength_model(m);
+    const double                  p        = 20.7e6;
+    const double                  span     = m.softening.softening_strain *
+                        (1 + p / m.softening.ductility_pressure) * f;
+    const double end   = strength.table_end();
+    const double peak  = m.hardening.table.back().second;
+    bool         match = true;
+    for (const double share : {0.1, 0.5, 0.9, 1.5})
+      {
+        const double s        = std::min(1.0, share);
+        const double expected = peak + (strength.residual_sigma_c() - peak) * s;
+        const double value = strength.at(end + share * span, p, 0, f).sigma_c;
+        match = match && std::abs(value - expected) <= 1e-12 * peak;
+      }
+    log.check("band factor " + rockcut_tests::rounded(f) +
+                ": strength on the closed form of the softening",
+              match);
+  }
+
+  /** The factors of the main job's points, checked against L/h. */
+  std::set<long>
+  point_factors(rockcut_tests::Log &log, const std::string &extra)
+  {
+    const RunParameters p = main_job(extra);
+    const auto obstacle   = geometry::make_obstacle<2>(p.obstacle, p.cutter);
+    const auto path = geometry::make_obstacle_path<2>(p.obstacle, p.cutter);
+    solver::FEModel<2> model(MPI_COMM_WORLD,
+                             p,
+                             geometry::make_refinement_zones(p.refinement,
+                                                             path,
+                                                             *obstacle),
+                             0);
+    const double       band = p.material.softening.band_width;
+    std::set<long>     factors;
+    bool               match = true;
+    for (const auto &cell : model.triangulation->active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &point : model.history(cell))
+          {
+            const double f = point->committed.band_factor;
+            const double expected =
+              band > 0 ? std::max(1.0, band / std::sqrt(cell->measure())) : 1.0;
+            match = match && std::abs(f - expected) <= 1e-9 * expected &&
+                    point->trial.band_factor == f;
+            factors.insert(std::lround(8 * f));
+          }
+    log.check("every point's factor is max(1, L/h) (" +
+                std::string(band > 0 ? "L = 0.15 mm" : "no band width") + ")",
+              match);
+    return factors;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  rockcut_tests::Log               log;
+  for (const double f : {0.5, 1.0, 2.0})
+    check_strength(log, f);
+
+  // 8 f for the sizes 1.2 mm/2^k, k = 0..4: f = max(1, 0.125 2^k).
+  const std::set<long> levels = {8, 16};
+  const std::set<long> banded = point_factors(log, R"(
+subsection Material
+  subsection Softening
+    set Softening band width = 0.15 mm
+  end
+end
+)");
+  bool                 inside = true;
+  for (const long f : banded)
+    inside = inside && levels.count(f) == 1;
+  log.check("the factors are those of the refinement levels' sizes", inside);
+  log.check("factor 1 in the groove band and 2 in the floor strip",
+            banded.count(8) == 1 && banded.count(16) == 1);
+  const std::set<long> plain = point_factors(log, "");
+  log.check("without a band width every factor is 1",
+            plain == std::set<long>{8});
+  return log.exit_code();
+}
