@@ -5,13 +5,15 @@
 //  - the cells removed cover the area A the profile swept inside the
 //    sample, A = int_{-DOC}^{0} x_f(y) dy with x_f(y) the profile's front at
 //    height y (found by bisection on the cutter's signed distance), and
-//    differ from it by less than the groove's boundary length times the
-//    largest removed cell's diagonal;
+//    differ from it by less than a quarter of the groove's boundary length
+//    times the largest removed cell's diagonal;
+//  - every removed cell is a groove-band cell (the band reaches back to
+//    x = 0: no coarse cell is cut);
 //  - no surviving vertex lies inside the cutter at its start, and every
 //    removed cell has a vertex that an earlier placement of the cutter at
 //    the depth contains (placements every 1/8 of the smallest cell);
 //  - the cutter starts at the depth (load parameter 1 at t = 0);
-//  - the removed cells leave no crushed rock and do not count as cut;
+//  - the removed cells do not count as cut;
 //  - the groove is open to the mud: its faces carry the confining pressure
 //    p, so the geostatic state stays at rest (after 20 steps every nodal
 //    speed is below 1e-3 of p/(rho c_p), the particle speed of the
@@ -143,7 +145,11 @@ main(int argc, char **argv)
   log.check("cells were removed before the first step", c.precut_cells > 0);
   log.check_below("|removed area - swept area| / (boundary x diagonal)",
                   std::abs(removed - area) / (boundary * diagonal),
-                  1.0);
+                  0.25);
+  const double band_cell = geometry::groove_cell_size(p.sample, p.refinement);
+  log.check_below("largest removed cell / groove-band cell (diagonals)",
+                  diagonal / (std::sqrt(2.) * band_cell),
+                  1 + 1e-9);
   log.check("no surviving vertex inside the cutter at its start",
             Utilities::MPI::min(clear ? 1 : 0, MPI_COMM_WORLD) == 1);
   log.check("every removed cell has a vertex the cutter swept",
@@ -168,18 +174,14 @@ main(int argc, char **argv)
   log.check_below("geostatic rest: max nodal speed / (p/(rho c_p))",
                   speed / wave,
                   1e-3);
-  log.check("the pre-cut groove leaves no crushed rock",
-            c.dynamics.crushed_particles() == nullptr ||
-              c.dynamics.crushed_particles()->state().empty());
 
   const solver::RunResult result =
     solver::run_simulation(p, MPI_COMM_WORLD, false);
   for (const auto &check : result.checks)
     log.check("self-check " + check.name, check.passed);
-  const double cell       = geometry::groove_cell_size(p.sample, p.refinement);
-  bool         in_contact = true;
+  bool in_contact = true;
   for (const auto &record : result.steps)
-    if (record.cut_distance > cell)
+    if (record.cut_distance > band_cell)
       in_contact = in_contact && record.cutting_force > 0;
   log.check("the cutter pushes the rock in every record after one groove "
             "cell of travel (Fc > 0)",

@@ -9,19 +9,28 @@
 //    point's factor is max(1, L/h) with h its cell's size, and the factors
 //    are those of the refinement levels' sizes, 1.2 mm/2^k: 1 in the groove
 //    band (level 3) and in the larger cells, 2 in the floor strip (level 4);
-//  - without the entry every factor is 1 (the softening strain as given).
+//  - without the entry every factor is 1 (the softening strain as given);
+//  - the return mapping softens over the factor: along simple shear under
+//    20.7 MPa (no pressure dependence of the ductility, p_d = 0) every
+//    softening state has s = (kappa - kappa_end)/(De_0 f) (1e-9), for
+//    f = 1 and 2;
+//  - 'Distortion limit scaling = slip' removes a point of factor 2 at twice
+//    the distortion limit, 'strain' at the limit.
 #include <deal.II/base/mpi.h>
 
 #include <rockcut/geometry/obstacle_setup.h>
 #include <rockcut/geometry/refinement_zones.h>
 #include <rockcut/material/rock_material.h>
 #include <rockcut/parameters/run_parameters.h>
+#include <rockcut/solver/erosion.h>
 #include <rockcut/solver/fe_model.h>
 
 #include <cmath>
 #include <set>
 
 #include "rockcut_tests.h"
+
+#include "material_point_driver.h"
 
 using namespace rockcut;
 using namespace dealii;
@@ -58,6 +67,62 @@ namespace
     log.check("band factor " + rockcut_tests::rounded(f) +
                 ": strength on the closed form of the softening",
               match);
+  }
+
+  /**
+   * Whether every softening state of simple shear (eps_xy to 0.3) under
+   * 20.7 MPa from a point of band factor @p f has s on its closed form.
+   */
+  bool
+  shear_softens_over_factor(const double f)
+  {
+    const RunParameters p   = main_job(R"(
+subsection Material
+  subsection Softening
+    set Ductility pressure = 0
+  end
+end
+)");
+    const auto          law = material::make_rock_law(p.material);
+    const double end    = material::make_strength_model(p.material).table_end();
+    const double stress = 20.7e6;
+    material::MaterialPointState start;
+    start.band_factor = f;
+    rockcut_tests::MixedDriver driver(law,
+                                      -stress * unit_symmetric_tensor<3>(),
+                                      {false, true, false, false, false, false},
+                                      0.15e-3,
+                                      start);
+    SymmetricTensor<2, 3>      strain, target;
+    strain[0][1]           = 0.3;
+    target[1][1]           = -stress;
+    unsigned int softening = 0;
+    bool         match     = true;
+    for (const auto &point : driver.run(strain, target, 1500))
+      {
+        const auto  &state = point.response.state;
+        const double s     = state.softening;
+        if (s <= 0 || s >= 1)
+          continue;
+        ++softening;
+        const double expected = (state.equivalent_plastic_strain - end) /
+                                (p.material.softening.softening_strain * f);
+        match = match && std::abs(s - expected) <= 1e-9;
+      }
+    return softening > 10 && match;
+  }
+
+  /** Which way a point of factor 2 at plastic strain @p kappa fails. */
+  solver::FailureMode
+  distortion(const double kappa, const std::string &scaling)
+  {
+    const RunParameters p = main_job("subsection Erosion\n set Distortion "
+                                     "limit scaling = " +
+                                     scaling + "\nend\n");
+    material::MaterialPointState state;
+    state.band_factor               = 2;
+    state.equivalent_plastic_strain = kappa;
+    return solver::point_failure(state, p.erosion, 0.99);
   }
 
   /** The factors of the main job's points, checked against L/h. */
@@ -120,5 +185,17 @@ end
   const std::set<long> plain = point_factors(log, "");
   log.check("without a band width every factor is 1",
             plain == std::set<long>{8});
+  for (const double f : {1.0, 2.0})
+    log.check("simple shear, band factor " + rockcut_tests::rounded(f) +
+                ": s = (kappa - kappa_end)/(De_0 f)",
+              shear_softens_over_factor(f));
+  const double limit = main_job("").erosion.distortion_limit;
+  using solver::FailureMode;
+  log.check("'strain': a point of factor 2 goes at the distortion limit",
+            distortion(0.99 * limit, "strain") == FailureMode::none &&
+              distortion(1.01 * limit, "strain") == FailureMode::distortion);
+  log.check("'slip': a point of factor 2 goes at twice the limit",
+            distortion(1.99 * limit, "slip") == FailureMode::none &&
+              distortion(2.01 * limit, "slip") == FailureMode::distortion);
   return log.exit_code();
 }

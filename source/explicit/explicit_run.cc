@@ -56,6 +56,37 @@ namespace rockcut
       }
 
       /**
+       * Switch on the crushed particles of @p dynamics with the contact
+       * values of @p p (doc/explicit.md, "Crushed particles").
+       */
+      template <int dim>
+      void
+      enable_particles(const RunParameters               &p,
+                       ExplicitDynamics<dim>             &dynamics,
+                       geometry::Obstacle<dim>           &obstacle,
+                       const geometry::ObstaclePath<dim> &path)
+      {
+        // Crushed rock slides on crushed rock and on the rock at the
+        // residual friction angle.
+        const double residual =
+          p.material.softening.residual_friction_angle >= 0 ?
+            p.material.softening.residual_friction_angle :
+            p.material.yield.friction_angle;
+        ParticleContactParameters contact;
+        contact.stiffness       = p.explicit_solver.particle_stiffness;
+        contact.damping_ratio   = p.explicit_solver.particle_damping_ratio;
+        contact.cutter_friction = p.contact.friction_coefficient;
+        contact.rock_friction   = std::tan(residual);
+        contact.escape_height   = p.explicit_solver.particle_escape_height;
+        contact.mud_pressure    = p.explicit_solver.particle_mud_pressure;
+        contact.area_fraction   = p.explicit_solver.particle_area_fraction;
+        dynamics.enable_crushed_particles(
+          contact,
+          p.contact.boundaries,
+          solver::swept_box(obstacle, path, p.contact.search_margin));
+      }
+
+      /**
        * The crushed particles of @p dynamics as the output writes them,
        * with their velocity relative to the cutter.
        */
@@ -127,26 +158,7 @@ namespace rockcut
           cutter->face_up(),
           p.cutter.chamfer_size > 0 ? p.cutter.chamfer_angle : 0.0));
       if (p.explicit_solver.crushed_particles)
-        {
-          // Crushed rock slides on crushed rock and on the rock at the
-          // residual friction angle.
-          const double residual =
-            p.material.softening.residual_friction_angle >= 0 ?
-              p.material.softening.residual_friction_angle :
-              p.material.yield.friction_angle;
-          ParticleContactParameters contact;
-          contact.stiffness       = p.explicit_solver.particle_stiffness;
-          contact.damping_ratio   = p.explicit_solver.particle_damping_ratio;
-          contact.cutter_friction = p.contact.friction_coefficient;
-          contact.rock_friction   = std::tan(residual);
-          contact.escape_height   = p.explicit_solver.particle_escape_height;
-          contact.mud_pressure    = p.explicit_solver.particle_mud_pressure;
-          contact.area_fraction   = p.explicit_solver.particle_area_fraction;
-          dynamics.enable_crushed_particles(
-            contact,
-            p.contact.boundaries,
-            solver::swept_box(*obstacle, path, p.contact.search_margin));
-        }
+        enable_particles(p, dynamics, *obstacle, path);
     }
 
     template <int dim>

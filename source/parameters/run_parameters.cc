@@ -225,6 +225,9 @@ namespace rockcut
                     " is not below 'Cutter/Thickness' (" +
                     format_quantity(cutter.thickness, Quantity::length) + ")");
       }
+    require(!cutter.pre_cut_groove || is_cutter,
+            "Cutter/Pre-cut groove",
+            "the groove is the PDC cutter's: set 'Obstacle/Type = PDC cutter'");
     if (!is_cutter || (simulation_type != SimulationType::cutting &&
                        simulation_type != SimulationType::parametric_study))
       return;

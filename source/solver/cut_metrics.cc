@@ -98,7 +98,8 @@ namespace rockcut
     {
       double volume = 0;
       for (const auto &cell : model.triangulation->active_cell_iterators())
-        if (cell->is_locally_owned() && model.is_eroded(cell))
+        if (cell->is_locally_owned() && model.is_eroded(cell) &&
+            model.eroded[cell->active_cell_index()] != 3)
           {
             double low = std::numeric_limits<double>::max(), high = -low;
             for (const unsigned int v : cell->vertex_indices())

@@ -300,7 +300,13 @@ namespace rockcut
               }
       exchange_flags();
       unsigned int fragments = 0;
-      remove_fragments(fragments);
+      if (parameters.remove_fragments)
+        {
+          // The pieces the groove cuts loose go with it, flagged as it is.
+          remove_fragments(fragments);
+          for (char &flag : model.eroded)
+            flag = flag == 2 ? 3 : flag;
+        }
       freeze_orphans();
       model.update_vented_cells();
       return Utilities::MPI::sum(removed + fragments, model.comm);

@@ -53,7 +53,8 @@ namespace rockcut
              const double                       stop_distance);
 
     /**
-     * The volume of @p model's eroded cells (all ranks) that lies below the
+     * The volume of the cells @p model's run eroded (all ranks; not a
+     * pre-cut groove's, flagged 3) that lies below the
      * height @p floor (m; the nominal groove floor is y = -depth of cut),
      * m^3 (m^2 in 2D): of each cell the share of its volume under the
      * plane, taken from the height of its vertices (exact for the mesh's

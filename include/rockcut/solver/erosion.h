@@ -98,9 +98,10 @@ namespace rockcut
       /**
        * Remove, before the first step, every cell with a vertex in the
        * region @p swept (a groove cut before the run), and the fragments
-       * this leaves; returns the number of cells removed (all ranks). They
-       * are flagged 3, leave no crushed rock and are not counted in
-       * eroded_volume(): the run did not cut them.
+       * this leaves (if fragments are removed); returns the number of cells
+       * removed (all ranks). They are flagged 3, leave no crushed rock and
+       * are not counted in eroded_volume() or eroded_volume_below(): the
+       * run did not cut them.
        */
       unsigned int
       remove_swept(const std::function<bool(const Point<dim> &)> &swept);
