@@ -140,6 +140,29 @@ namespace rockcut_tests
     rockcut::material::MaterialPointState committed;
     MixedPoint                            point;
   };
+
+  /**
+   * Simple shear of @p law (eps_xy to @p shear in @p n increments) under
+   * sigma_yy = -p with eps_xx = eps_zz = 0, from the state @p start, in a
+   * cell of 0.15 mm.
+   */
+  inline std::vector<MixedPoint>
+  simple_shear(const rockcut::material::RockLaw            &law,
+               const rockcut::material::MaterialPointState &start,
+               const double                                 p,
+               const double                                 shear,
+               const unsigned int                           n)
+  {
+    MixedDriver           driver(law,
+                       -p * unit_symmetric_tensor<3>(),
+                       {false, true, false, false, false, false},
+                       0.15e-3,
+                       start);
+    SymmetricTensor<2, 3> strain, stress;
+    strain[0][1] = shear;
+    stress[1][1] = -p;
+    return driver.run(strain, stress, n);
+  }
 } // namespace rockcut_tests
 
 #endif

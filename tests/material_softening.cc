@@ -112,26 +112,6 @@ namespace
   }
 
   /**
-   * Simple shear (eps_xy to 10 % engineering strain) under sigma_yy = -p
-   * with eps_xx = eps_zz = 0, from the state @p start.
-   */
-  std::vector<rockcut_tests::MixedPoint>
-  simple_shear(const material::RockLaw            &law,
-               const material::MaterialPointState &start,
-               const double                        p)
-  {
-    rockcut_tests::MixedDriver driver(law,
-                                      -p * unit_symmetric_tensor<3>(),
-                                      {false, true, false, false, false, false},
-                                      0.15e-3,
-                                      start);
-    SymmetricTensor<2, 3>      strain, stress;
-    strain[0][1] = 0.05;
-    stress[1][1] = -p;
-    return driver.run(strain, stress, 1000);
-  }
-
-  /**
    * Simple shear under a normal stress p. Crushed rock (fully softened,
    * cohesionless) stays compressive, so its tensile damage and history stay
    * 0 while it flows. (Intact rock at 20.7 MPa turns tensile in simple
@@ -151,8 +131,9 @@ namespace
     const std::string tag =
       "simple shear under " + rockcut_tests::rounded(p / 1e6) + " MPa";
     {
-      const auto path  = simple_shear(law, crushed, p);
-      double     kappa = 0, damage = 0, major = -1e300;
+      const auto path =
+        rockcut_tests::simple_shear(law, crushed, p, 0.05, 1000);
+      double kappa = 0, damage = 0, major = -1e300;
       for (const auto &point : path)
         {
           kappa  = std::max(kappa, point.response.state.damage.tensile_kappa);

@@ -87,18 +87,11 @@ end
     const double end    = material::make_strength_model(p.material).table_end();
     const double stress = 20.7e6;
     material::MaterialPointState start;
-    start.band_factor = f;
-    rockcut_tests::MixedDriver driver(law,
-                                      -stress * unit_symmetric_tensor<3>(),
-                                      {false, true, false, false, false, false},
-                                      0.15e-3,
-                                      start);
-    SymmetricTensor<2, 3>      strain, target;
-    strain[0][1]           = 0.3;
-    target[1][1]           = -stress;
+    start.band_factor      = f;
     unsigned int softening = 0;
     bool         match     = true;
-    for (const auto &point : driver.run(strain, target, 1500))
+    for (const auto &point :
+         rockcut_tests::simple_shear(law, start, stress, 0.3, 1500))
       {
         const auto  &state = point.response.state;
         const double s     = state.softening;
