@@ -5,10 +5,15 @@
 //  - a folding cell (det F 0.15, time step ratio 0.9),
 //  - a sheared cell (det F 0.98, time step ratio 0.25),
 //  - a mildly distorted cell (det F 0.5, time step ratio 0.5);
-// every other cell is undistorted. Checks, counted over the ranks:
+// every other cell is undistorted. The callback gives the three cells mean
+// pressures of 40, 100 and 7 MPa and every other cell 20 MPa. Checks,
+// counted over the ranks:
 //  - with the limits 0.2 and 0.3 one pass removes the folding and the
 //    sheared cell, both counted as distortion removals, and keeps the
 //    mildly distorted one;
+//  - the removals' tally: two cells of the shape limits, their volume, and
+//    the volume-weighted mean pressure they carried, 70 MPa (1e-12); none
+//    by cracks or by the distortion limit;
 //  - with the time step limit 0 only the folding cell goes;
 //  - with both limits 0 nothing goes;
 //  - the controls apply outside the erodible region too ('groove band'
@@ -70,15 +75,16 @@ end
     switch (marked(cell->center(), depth))
       {
         case 0:
-          s = {0.15, 0.9};
+          s = {0.15, 0.9, 40e6};
           break;
         case 1:
-          s = {0.98, 0.25};
+          s = {0.98, 0.25, 100e6};
           break;
         case 2:
-          s = {0.5, 0.5};
+          s = {0.5, 0.5, 7e6};
           break;
         default:
+          s.pressure = 20e6;
           break;
       }
     return s;
@@ -90,6 +96,8 @@ end
     std::array<unsigned int, 3> removed = {{0, 0, 0}};
     unsigned int                total   = 0;
     solver::ErosionReport       report;
+    /** The tallies by cause: cracks, distortion limit, shape limits. */
+    std::array<solver::RemovalTally, 3> tallies;
   };
 
   /**
@@ -116,6 +124,9 @@ end
         [depth](const auto &cell) { return shape(cell, depth); });
     else
       outcome.report = erosion.erode();
+    outcome.tallies = {{erosion.removals(solver::RemovalCause::crack),
+                        erosion.removals(solver::RemovalCause::strain_limit),
+                        erosion.removals(solver::RemovalCause::shape_limit)}};
     for (const auto &cell : model->triangulation->active_cell_iterators())
       if (cell->is_locally_owned() && model->is_eroded(cell))
         {
@@ -145,6 +156,16 @@ main(int argc, char **argv)
               both.removed[2] == 0 && both.total == 2);
   log.check("both limits: the removals are counted as distortion",
             both.report.distortion_cells == 2 && both.report.failed_cells == 2);
+  const solver::RemovalTally &shaped = both.tallies[2];
+  log.check("both limits: the tally has the two cells of the shape limits, "
+            "their volume and mean pressure 70 MPa",
+            shaped.cells == 2 &&
+              std::abs(shaped.volume - 2 * 0.25e-3 * 0.25e-3) < 1e-20 &&
+              std::abs(shaped.mean_pressure() / 70e6 - 1) < 1e-12);
+  log.check("both limits: no removal tallied to cracks or the distortion "
+            "limit",
+            both.tallies[0].cells == 0 && both.tallies[1].cells == 0 &&
+              std::isnan(both.tallies[0].mean_pressure()));
 
   const Outcome jacobian_only = pass(0.2, 0, upper);
   log.check("Jacobian limit only: only the folding cell goes",

@@ -113,6 +113,7 @@ namespace rockcut
         {
           shape.min_jacobian    = internal.min_jacobian(found->second);
           shape.time_step_ratio = internal.time_step_ratio(found->second);
+          shape.pressure        = internal.mean_pressure(found->second);
         }
       return shape;
     }

@@ -266,6 +266,27 @@ namespace rockcut
            e.error() <= 0.02});
     }
 
+    template <int dim>
+    void
+    add_removal_metrics(const solver::Erosion<dim> &erosion,
+                        solver::RunResult          &result)
+    {
+      using solver::RemovalCause;
+      const std::vector<std::pair<std::string, RemovalCause>> causes = {
+        {"removed_by_cracks", RemovalCause::crack},
+        {"removed_by_distortion_limit", RemovalCause::strain_limit},
+        {"removed_by_shape_limits", RemovalCause::shape_limit}};
+      for (const auto &cause : causes)
+        {
+          const solver::RemovalTally &tally = erosion.removals(cause.second);
+          result.metrics.emplace_back(cause.first + "_cells",
+                                      double(tally.cells));
+          if (tally.cells > 0)
+            result.metrics.emplace_back(cause.first + "_mean_pressure_MPa",
+                                        tally.mean_pressure() / 1e6);
+        }
+    }
+
     double
     metric(const solver::RunResult &result, const std::string &key)
     {
@@ -325,5 +346,9 @@ namespace rockcut
                              const RunParameters &,
                              const ExplicitDynamics<3> &,
                              const ObstacleMotion<3> &);
+    template void
+    add_removal_metrics(const solver::Erosion<2> &, solver::RunResult &);
+    template void
+    add_removal_metrics(const solver::Erosion<3> &, solver::RunResult &);
   } // namespace explicit_dynamics
 } // namespace rockcut

@@ -260,6 +260,8 @@ namespace rockcut
                            records,
                            c.dynamics.mass_scaling(),
                            result);
+      if (c.erosion.enabled())
+        add_removal_metrics(c.erosion, result);
       postprocess::CycleRecord cycle_record;
       cycle_record.cycle  = cycle;
       cycle_record.n_dofs = result.n_dofs;

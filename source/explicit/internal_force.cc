@@ -530,6 +530,16 @@ namespace rockcut
       return energy;
     }
 
+    template <int dim>
+    double
+    InternalForceOperator<dim>::mean_pressure(const unsigned int c) const
+    {
+      double sum = 0;
+      for (unsigned int q = 0; q < n_q; ++q)
+        sum -= trace(history[c * n_q + q]->stress) / 3;
+      return sum / n_q;
+    }
+
     template class InternalForceOperator<2>;
     template class InternalForceOperator<3>;
   } // namespace explicit_dynamics

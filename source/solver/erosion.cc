@@ -6,6 +6,7 @@
 #include <rockcut/solver/face_neighbors.h>
 
 #include <deque>
+#include <limits>
 
 namespace rockcut
 {
@@ -23,6 +24,40 @@ namespace rockcut
       , base_boundary(base_boundary)
       , groove_band(groove_band)
     {}
+
+    void
+    RemovalTally::add(const double cell_volume, const double pressure)
+    {
+      ++cells;
+      volume += cell_volume;
+      pressure_volume += cell_volume * pressure;
+    }
+
+    RemovalTally
+    RemovalTally::sum(const MPI_Comm comm) const
+    {
+      RemovalTally total;
+      total.cells           = Utilities::MPI::sum(cells, comm);
+      total.volume          = Utilities::MPI::sum(volume, comm);
+      total.pressure_volume = Utilities::MPI::sum(pressure_volume, comm);
+      return total;
+    }
+
+    RemovalTally &
+    RemovalTally::operator+=(const RemovalTally &other)
+    {
+      cells += other.cells;
+      volume += other.volume;
+      pressure_volume += other.pressure_volume;
+      return *this;
+    }
+
+    double
+    RemovalTally::mean_pressure() const
+    {
+      return volume > 0 ? pressure_volume / volume :
+                          std::numeric_limits<double>::quiet_NaN();
+    }
 
     FailureMode
     point_failure(const material::MaterialPointState &state,
@@ -243,8 +278,9 @@ namespace rockcut
       ErosionReport report;
       if (!parameters.enabled)
         return report;
-      unsigned int failed = 0, distorted = 0;
-      double       volume = 0;
+      unsigned int                failed = 0, distorted = 0;
+      double                      volume = 0;
+      std::array<RemovalTally, 3> pass;
       for (const auto &cell : model.triangulation->active_cell_iterators())
         if (cell->is_locally_owned() && !model.is_eroded(cell))
           {
@@ -254,15 +290,25 @@ namespace rockcut
             if (mode == FailureMode::crack && parameters.sealed_cracks_stay &&
                 !reached_by_mud(cell))
               mode = FailureMode::none;
+            RemovalCause cause = mode == FailureMode::crack ?
+                                   RemovalCause::crack :
+                                   RemovalCause::strain_limit;
             if (mode == FailureMode::none && too_distorted(cell, shape))
-              mode = FailureMode::distortion;
+              {
+                mode  = FailureMode::distortion;
+                cause = RemovalCause::shape_limit;
+              }
             if (mode == FailureMode::none)
               continue;
             model.eroded[cell->active_cell_index()] = 1;
             volume += cell->measure();
             ++failed;
             distorted += mode == FailureMode::distortion;
+            pass[static_cast<unsigned int>(cause)].add(
+              cell->measure(), shape ? shape(cell).pressure : 0.0);
           }
+      for (unsigned int i = 0; i < pass.size(); ++i)
+        tallies[i] += pass[i].sum(model.comm);
       report.failed_cells     = Utilities::MPI::sum(failed, model.comm);
       report.distortion_cells = Utilities::MPI::sum(distorted, model.comm);
       report.failed_volume    = Utilities::MPI::sum(volume, model.comm);

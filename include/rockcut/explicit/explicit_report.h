@@ -44,6 +44,17 @@ namespace rockcut
                          const MassScalingReport           &mass_scaling,
                          solver::RunResult                 &result);
 
+    /**
+     * Add to @p result.metrics, for each cause of removal of @p erosion
+     * (open cracks, the distortion limit, the shape limits), the cells it
+     * removed and the volume-weighted mean pressure they carried when they
+     * went (MPa; only for a cause that removed cells).
+     */
+    template <int dim>
+    void
+    add_removal_metrics(const solver::Erosion<dim> &erosion,
+                        solver::RunResult          &result);
+
     /** The explicit figures of @p result (rank 0). */
     void
     print_explicit_results(ConditionalOStream      &out,

@@ -152,6 +152,13 @@ namespace rockcut
         return unscaled_time_step(c) / reference_step[c];
       }
 
+      /**
+       * The mean over the points of owned cell @p c of the mean pressure
+       * -tr(sigma)/3 of their stored total stress, Pa.
+       */
+      double
+      mean_pressure(const unsigned int c) const;
+
       /** The P-wave speed sqrt((K + 4G/3)/rho) without scaling, m/s. */
       double
       wave_speed() const

@@ -8,6 +8,7 @@
 #include <rockcut/solver/erosion_parameters.h>
 #include <rockcut/solver/fe_model.h>
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -15,6 +16,50 @@ namespace rockcut
 {
   namespace solver
   {
+    /**
+     * The cells one cause removed and the mean pressure they carried when
+     * they went (all ranks; the pressure only where an engine measures it).
+     */
+    struct RemovalTally
+    {
+      /** Cells removed. */
+      unsigned int cells = 0;
+      /** Their volume, m^3 (m^2 in 2D). */
+      double volume = 0;
+      /**
+       * Sum over them of the volume times the mean pressure -tr(sigma)/3 at
+       * removal, Pa m^3 (Pa m^2 in 2D).
+       */
+      double pressure_volume = 0;
+
+      /** Add a removed cell of @p volume at mean pressure @p pressure. */
+      void
+      add(const double volume, const double pressure);
+
+      /** The sum over the ranks of @p comm. */
+      RemovalTally
+      sum(const MPI_Comm comm) const;
+
+      /** Add the tally @p other. */
+      RemovalTally &
+      operator+=(const RemovalTally &other);
+
+      /** The volume-weighted mean pressure at removal, Pa (NaN if none). */
+      double
+      mean_pressure() const;
+    };
+
+    /** Which removals a RemovalTally counts. */
+    enum class RemovalCause
+    {
+      /** Open tensile cracks. */
+      crack,
+      /** The distortion limit (the equivalent plastic strain). */
+      strain_limit,
+      /** The Jacobian or the time step limit (the measured shape). */
+      shape_limit
+    };
+
     /** What one erosion pass removed (summed over ranks). */
     struct ErosionReport
     {
@@ -47,6 +92,11 @@ namespace rockcut
       double min_jacobian = 1;
       /** Its stable time step over the one of its reference shape. */
       double time_step_ratio = 1;
+      /**
+       * The mean over its points of the mean pressure -tr(sigma)/3 of the
+       * total stress, Pa (0 where not measured): what the cell carries.
+       */
+      double pressure = 0;
     };
 
     /**
@@ -123,6 +173,16 @@ namespace rockcut
         return total_distortion_cells;
       }
 
+      /**
+       * The cells removed so far by @p cause (all ranks), with the mean
+       * pressure they carried when they went (where a shape is given).
+       */
+      const RemovalTally &
+      removals(const RemovalCause cause) const
+      {
+        return tallies[static_cast<unsigned int>(cause)];
+      }
+
       /** Whether erosion is switched on. */
       bool
       enabled() const
@@ -171,13 +231,14 @@ namespace rockcut
           CellShape(const typename Triangulation<dim>::active_cell_iterator &)>
           &shape) const;
 
-      ErosionParameters  parameters;
-      FEModel<dim>      &model;
-      double             max_damage;
-      types::boundary_id base_boundary;
-      BoundingBox<dim>   groove_band;
-      double             total_volume           = 0;
-      unsigned int       total_distortion_cells = 0;
+      ErosionParameters           parameters;
+      FEModel<dim>               &model;
+      double                      max_damage;
+      types::boundary_id          base_boundary;
+      BoundingBox<dim>            groove_band;
+      double                      total_volume           = 0;
+      unsigned int                total_distortion_cells = 0;
+      std::array<RemovalTally, 3> tallies;
     };
   } // namespace solver
 } // namespace rockcut
