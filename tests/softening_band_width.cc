@@ -15,7 +15,7 @@
 //    softening state has s = (kappa - kappa_end)/(De_0 f) (1e-9), for
 //    f = 1 and 2;
 //  - 'Distortion limit scaling = slip' removes a point of factor 2 at twice
-//    the distortion limit, 'strain' at the limit.
+//    the distortion limit (set to 0.5 here), 'strain' at the limit.
 #include <deal.II/base/mpi.h>
 
 #include <rockcut/geometry/obstacle_setup.h>
@@ -105,13 +105,20 @@ end
     return softening > 10 && match;
   }
 
+  /**
+   * The distortion limit of the checks (no unit): the main job sets none,
+   * so they set 0.5, the lower end of the explicit codes' 0.5-2.
+   */
+  const double distortion_limit = 0.5;
+
   /** Which way a point of factor 2 at plastic strain @p kappa fails. */
   solver::FailureMode
   distortion(const double kappa, const std::string &scaling)
   {
-    const RunParameters p = main_job("subsection Erosion\n set Distortion "
-                                     "limit scaling = " +
-                                     scaling + "\nend\n");
+    const RunParameters p = main_job(
+      "subsection Erosion\n set Distortion limit = " +
+      rockcut_tests::rounded(distortion_limit) +
+      "\n set Distortion limit scaling = " + scaling + "\nend\n");
     material::MaterialPointState state;
     state.band_factor               = 2;
     state.equivalent_plastic_strain = kappa;
@@ -182,7 +189,7 @@ end
     log.check("simple shear, band factor " + rockcut_tests::rounded(f) +
                 ": s = (kappa - kappa_end)/(De_0 f)",
               shear_softens_over_factor(f));
-  const double limit = main_job("").erosion.distortion_limit;
+  const double limit = distortion_limit;
   using solver::FailureMode;
   log.check("'strain': a point of factor 2 goes at the distortion limit",
             distortion(0.99 * limit, "strain") == FailureMode::none &&
