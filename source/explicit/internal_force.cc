@@ -536,7 +536,7 @@ namespace rockcut
     {
       double sum = 0;
       for (unsigned int q = 0; q < n_q; ++q)
-        sum -= trace(history[c * n_q + q]->stress) / 3;
+        sum += material::mean_pressure(history[c * n_q + q]->stress);
       return sum / n_q;
     }
 

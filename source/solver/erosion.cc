@@ -278,7 +278,6 @@ namespace rockcut
       ErosionReport report;
       if (!parameters.enabled)
         return report;
-      unsigned int                failed = 0, distorted = 0;
       double                      volume = 0;
       std::array<RemovalTally, 3> pass;
       for (const auto &cell : model.triangulation->active_cell_iterators())
@@ -302,16 +301,22 @@ namespace rockcut
               continue;
             model.eroded[cell->active_cell_index()] = 1;
             volume += cell->measure();
-            ++failed;
-            distorted += mode == FailureMode::distortion;
             pass[static_cast<unsigned int>(cause)].add(
               cell->measure(), shape ? shape(cell).pressure : 0.0);
           }
+      std::array<RemovalTally, 3> removed;
       for (unsigned int i = 0; i < pass.size(); ++i)
-        tallies[i] += pass[i].sum(model.comm);
-      report.failed_cells     = Utilities::MPI::sum(failed, model.comm);
-      report.distortion_cells = Utilities::MPI::sum(distorted, model.comm);
-      report.failed_volume    = Utilities::MPI::sum(volume, model.comm);
+        {
+          removed[i] = pass[i].sum(model.comm);
+          tallies[i] += removed[i];
+        }
+      report.distortion_cells =
+        removed[static_cast<unsigned int>(RemovalCause::strain_limit)].cells +
+        removed[static_cast<unsigned int>(RemovalCause::shape_limit)].cells;
+      report.failed_cells =
+        removed[static_cast<unsigned int>(RemovalCause::crack)].cells +
+        report.distortion_cells;
+      report.failed_volume = Utilities::MPI::sum(volume, model.comm);
       if (report.failed_cells == 0)
         return report;
       exchange_flags();
@@ -325,7 +330,6 @@ namespace rockcut
       freeze_orphans();
       model.update_vented_cells();
       total_volume += report.failed_volume + report.fragment_volume;
-      total_distortion_cells += report.distortion_cells;
       return report;
     }
 

@@ -164,13 +164,14 @@ namespace rockcut
       }
 
       /**
-       * The cells removed so far (all ranks) by the distortion or the
-       * Jacobian limit, the mesh controls.
+       * The cells removed so far (all ranks) by the mesh controls: the
+       * distortion, Jacobian and time step limits.
        */
       unsigned int
       distortion_cells() const
       {
-        return total_distortion_cells;
+        return removals(RemovalCause::strain_limit).cells +
+               removals(RemovalCause::shape_limit).cells;
       }
 
       /**
@@ -236,8 +237,7 @@ namespace rockcut
       double                      max_damage;
       types::boundary_id          base_boundary;
       BoundingBox<dim>            groove_band;
-      double                      total_volume           = 0;
-      unsigned int                total_distortion_cells = 0;
+      double                      total_volume = 0;
       std::array<RemovalTally, 3> tallies;
     };
   } // namespace solver
